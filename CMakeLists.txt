@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+
+project(Aether
+    VERSION 0.1.0
+    DESCRIPTION "A sampling language and compiler for Monte Carlo rendering"
+    LANGUAGES CXX)
+
+if(PROJECT_SOURCE_DIR STREQUAL PROJECT_BINARY_DIR)
+    message(FATAL_ERROR "Build outside the source tree, e.g. `cmake --preset release` (build/release).")
+endif()
+
+option(AETHER_BUILD_TESTS "Build the unit tests and register the test suite with CTest" ON)
+option(AETHER_BUILD_BENCHMARKS "Build the benchmarks in benchmarks/ (never part of the test suite)" ON)
+option(AETHER_WERROR "Treat compiler warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(AetherDependencies)
+include(AetherTargets)
+
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/aether/version.h @ONLY)
+add_library(aether_version INTERFACE)
+target_include_directories(aether_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
+
+if(AETHER_BUILD_TESTS)
+    enable_testing()
+endif()
+
+add_subdirectory(runtime)
+add_subdirectory(compiler)
+add_subdirectory(examples)
+if(AETHER_BUILD_BENCHMARKS)
+    add_subdirectory(benchmarks)
+endif()
+if(AETHER_BUILD_TESTS)
+    add_subdirectory(tests)
+endif()

@@ -1,0 +1,9 @@
+# aether_add_benchmark(NAME SOURCES... [DEPENDS targets...]): a Google Benchmark binary.
+# Benchmarks are run by hand (see README.md here), never by the test suite.
+function(aether_add_benchmark name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE benchmark::benchmark_main aether_warnings ${ARG_DEPENDS})
+endfunction()
+
+aether_add_benchmark(bench_raycast SOURCES raycast_bench.cpp DEPENDS aether_rt)

@@ -1,0 +1,8 @@
+# Each subfolder is one component library; aether_compiler is all of them together.
+set(AETHER_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+add_subdirectory(codegen/llvm)
+
+add_library(aether_compiler INTERFACE)
+target_link_libraries(aether_compiler INTERFACE aether_codegen_llvm)
+
+add_subdirectory(driver)

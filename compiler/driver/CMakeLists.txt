@@ -1,0 +1,22 @@
+aether_add_library(aether_driver
+    SOURCES
+        driver.cpp
+        internal_error.cpp
+        not_implemented.cpp
+        check_command.cpp
+        compile_command.cpp
+        explain_command.cpp
+        render_command.cpp
+    DEPENDS
+        aether_compiler
+        aether_version
+        CLI11::CLI11)
+
+add_executable(aethc main.cpp)
+target_link_libraries(aethc PRIVATE aether_driver aether_warnings)
+
+aether_add_unit_tests(aether_driver_tests
+    SOURCES
+        driver_test.cpp
+        internal_error_test.cpp
+    DEPENDS aether_driver)

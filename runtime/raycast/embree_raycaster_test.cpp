@@ -1,0 +1,67 @@
+#include "raycast/embree_raycaster.h"
+
+#include <catch2/catch.hpp>
+
+#include <array>
+
+using namespace aether::rt;
+
+namespace {
+
+// The triangle (0,0,0), (1,0,0), (0,1,0) in the z = 0 plane.
+const std::array<Vec3f, 3> kPositions = {Vec3f{0, 0, 0}, Vec3f{1, 0, 0}, Vec3f{0, 1, 0}};
+const std::array<Triangle, 1> kTriangles = {Triangle{0, 1, 2}};
+
+} // namespace
+
+TEST_CASE("a ray through a triangle hits it with its distance and barycentrics", "[raycast]") {
+    EmbreeRaycaster rc;
+    REQUIRE(rc.AddTriangleMesh(kPositions, kTriangles) == 0);
+    rc.Commit();
+    auto hit = rc.Intersect({{0.25f, 0.5f, 2.0f}, {0, 0, -1}});
+    REQUIRE(hit);
+    CHECK(hit->t == Approx(2.0f));
+    CHECK(hit->b1 == Approx(0.25f));
+    CHECK(hit->b2 == Approx(0.5f));
+    CHECK(hit->geometryId == 0);
+    CHECK(hit->primitiveId == 0);
+    CHECK(Normalize(hit->ng).z == Approx(1.0f));
+}
+
+TEST_CASE("rays beside, behind or short of a triangle miss it", "[raycast]") {
+    EmbreeRaycaster rc;
+    rc.AddTriangleMesh(kPositions, kTriangles);
+    rc.Commit();
+    CHECK_FALSE(rc.Intersect({{0.75f, 0.75f, 1.0f}, {0, 0, -1}})); // outside the hypotenuse
+    CHECK_FALSE(rc.Intersect({{0.25f, 0.25f, 1.0f}, {0, 0, 1}}));  // pointing away
+    CHECK_FALSE(rc.Intersect({{0.25f, 0.25f, 1.0f}, {0, 0, -1}, 0, 0.5f})); // tMax before the plane
+    CHECK_FALSE(rc.Occluded({{0.25f, 0.25f, 1.0f}, {0, 0, -1}, 0, 0.5f}));
+    CHECK(rc.Occluded({{0.25f, 0.25f, 1.0f}, {0, 0, -1}, 0, 1.5f}));
+}
+
+TEST_CASE("an empty scene commits and every ray misses", "[raycast]") {
+    EmbreeRaycaster rc;
+    rc.Commit();
+    CHECK_FALSE(rc.Intersect({{0, 0, 0}, {0, 0, 1}}));
+    CHECK_FALSE(rc.Occluded({{0, 0, 0}, {0, 0, 1}}));
+}
+
+TEST_CASE("misuse of the raycaster is reported, not undefined", "[raycast]") {
+    EmbreeRaycaster rc;
+    const std::array<Triangle, 1> outOfRange = {Triangle{0, 1, 3}};
+    CHECK_THROWS_AS(rc.AddTriangleMesh(kPositions, outOfRange), EmbreeError);
+    CHECK_THROWS_AS(rc.Intersect({{0, 0, 0}, {0, 0, 1}}), EmbreeError);
+    rc.Commit();
+    CHECK_THROWS_AS(rc.AddTriangleMesh(kPositions, kTriangles), EmbreeError);
+}
+
+TEST_CASE("a moved raycaster keeps its scene", "[raycast]") {
+    EmbreeRaycaster built;
+    built.AddTriangleMesh(kPositions, kTriangles);
+    built.Commit();
+    EmbreeRaycaster moved(std::move(built));
+    CHECK(moved.Intersect({{0.25f, 0.25f, 1.0f}, {0, 0, -1}}));
+    EmbreeRaycaster assigned;
+    assigned = std::move(moved);
+    CHECK(assigned.Occluded({{0.25f, 0.25f, 1.0f}, {0, 0, -1}}));
+}
