@@ -5,7 +5,10 @@ add_library(aether_warnings INTERFACE)
 target_compile_options(aether_warnings INTERFACE
     -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
     -Woverloaded-virtual -Wimplicit-fallthrough
-    $<$<BOOL:${AETHER_WERROR}>:-Werror>)
+    $<$<BOOL:${AETHER_WERROR}>:-Werror>
+    # GCC 12 and 13 warn falsely about overlapping copies inside std::string's operator+ at
+    # -O2/-O3 (GCC bug 105329); the warning finds nothing in Aether's own code.
+    $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,14>>:-Wno-restrict>)
 
 # aether_add_library(NAME SOURCES... [DEPENDS targets...])
 #   A static library for one component folder. Its headers are included as

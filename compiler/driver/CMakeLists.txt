@@ -8,7 +8,9 @@ aether_add_library(aether_driver
         explain_command.cpp
         render_command.cpp
     DEPENDS
-        aether_compiler
+        aether_frontend
+        aether_sema
+        aether_codegen_llvm
         aether_version
         CLI11::CLI11)
 

@@ -1,8 +1,17 @@
 #include "driver/command.h"
+#include "frontend/ast_dump.h"
+#include "frontend/diagnostic_printer.h"
+#include "frontend/lexer.h"
+#include "frontend/parser.h"
+#include "frontend/source_reader.h"
+#include "sema/declarations.h"
 
 #include <CLI/CLI.hpp>
+#include <unistd.h>
 
+#include <cstdlib>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -18,6 +27,37 @@ struct CheckOptions {
     bool dumpAst = false;
 };
 
+// Colour only when stderr is a terminal and the user has not opted out (no-color.org).
+bool UseColor() {
+    return isatty(STDERR_FILENO) && std::getenv("NO_COLOR") == nullptr;
+}
+
+ExitCode RunCheck(const CheckOptions& opts, std::ostream& out, std::ostream& err) {
+    frontend::SourceManager sources;
+    frontend::DiagnosticEngine diags(uint32_t(opts.errorLimit));
+    for (const std::string& path : opts.files) {
+        if (diags.LimitReached()) {
+            break;
+        }
+        const frontend::SourceFile* file = frontend::ReadSourceFile(path, sources, diags);
+        if (!file) {
+            continue;
+        }
+        const std::vector<frontend::Token> tokens = frontend::Lex(*file, diags);
+        const frontend::Module module = frontend::Parse(*file, tokens, diags);
+        sema::CheckDeclarations(module, diags);
+        if (opts.dumpAst) {
+            frontend::DumpAst(module, *file, out);
+        }
+    }
+    if (opts.diagnosticsFormat == "json") {
+        frontend::PrintJson(diags.Diagnostics(), sources, err);
+    } else {
+        frontend::PrintText(diags.Diagnostics(), sources, {UseColor()}, err);
+    }
+    return diags.ErrorCount() > 0 ? ExitCode::UserError : ExitCode::Success;
+}
+
 } // namespace
 
 Subcommand AddCheckCommand(CLI::App& aethc) {
@@ -32,8 +72,9 @@ Subcommand AddCheckCommand(CLI::App& aethc) {
     cmd->add_option("--diagnostics-format", opts->diagnosticsFormat, "Diagnostics as text or json")
         ->check(CLI::IsMember({"text", "json"}))
         ->capture_default_str();
-    cmd->add_flag("--dump-ast", opts->dumpAst, "Print the checked syntax tree");
-    return {cmd, [opts](std::ostream&, std::ostream& err) { return NotImplemented("check", err); }};
+    cmd->add_flag("--dump-ast", opts->dumpAst, "Print the syntax tree of each file");
+    return {cmd,
+            [opts](std::ostream& out, std::ostream& err) { return RunCheck(*opts, out, err); }};
 }
 
 } // namespace aether::driver

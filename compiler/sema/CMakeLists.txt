@@ -1,0 +1,3 @@
+aether_add_library(aether_sema
+    SOURCES declarations.cpp
+    DEPENDS aether_frontend)
