@@ -104,11 +104,11 @@ private:
         }
     }
 
-    // One diagnostic for a run of bytes that are not UTF-8: the bad byte and the continuation
-    // bytes after it.
+    // One diagnostic for a run of non-ASCII bytes that do not form UTF-8 sequences.
     void SkipInvalidUtf8() {
         const size_t begin = pos_++;
-        while (!AtEnd() && (static_cast<unsigned char>(Peek()) & 0xC0) == 0x80) {
+        while (!AtEnd() && static_cast<unsigned char>(Peek()) >= 0x80
+               && Utf8SequenceLength(text_, pos_) == 0) {
             ++pos_;
         }
         diags_.Report(DiagnosticKind::InvalidUtf8, Range(begin, pos_),
@@ -172,8 +172,9 @@ private:
         if (auto kind = LexPunctuation()) {
             return Make(*kind, begin);
         }
+        // Reported here; the parser skips Invalid tokens without reporting them again.
         ReportBadCharacter(begin);
-        return std::nullopt;
+        return Make(TokenKind::Invalid, begin);
     }
 
     std::optional<TokenKind> LexPunctuation() {
@@ -348,7 +349,7 @@ private:
         if (Peek() != '"') {
             diags_.Report(DiagnosticKind::UnterminatedString, Range(begin, begin + 1),
                           "unterminated string literal");
-            return Make(TokenKind::StringLiteral, begin);
+            return Make(TokenKind::Invalid, begin);
         }
         ++pos_; // closing quote
         return Make(TokenKind::StringLiteral, begin);

@@ -94,6 +94,6 @@ TEST_CASE("malformed input is diagnosed and skipped", "[frontend][lexer]") {
     CHECK(LexString("1e").errors == std::vector<D>{D::MalformedNumber});
     CHECK(LexString("12abc").errors == std::vector<D>{D::MalformedNumber});
     CHECK(LexString("99999999999999999999").errors == std::vector<D>{D::IntegerTooLarge});
-    // The tokens after an error are still there.
-    CHECK(Kinds("a # b").size() == 3);
+    // A bad character becomes one Invalid token, and the tokens after it are still there.
+    CHECK(Kinds("a # b") == std::vector<K>{K::Identifier, K::Invalid, K::Identifier, K::EndOfFile});
 }

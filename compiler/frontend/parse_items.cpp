@@ -328,6 +328,7 @@ std::unique_ptr<ExternItem> Parser::ParseExtern(SourceLoc begin) {
     if (!strategy && !At(TokenKind::KwFn)) {
         ReportAtCurrent(DiagnosticKind::ExpectedToken,
                         "expected 'fn' or 'strategy' after 'extern'" + Found());
+        Advance(); // part of the broken declaration: recovery must not restart an item here
         return nullptr;
     }
     Advance();

@@ -108,7 +108,7 @@ SourceRange Parser::From(SourceLoc begin) const {
 }
 
 void Parser::ReportAtCurrent(DiagnosticKind kind, std::string message) {
-    if (!Stopped()) {
+    if (!Stopped() && !At(TokenKind::Invalid)) {
         diags_.Report(kind, Peek().range, std::move(message));
     }
 }
@@ -117,7 +117,7 @@ std::optional<Token> Parser::Expect(TokenKind kind, std::string_view context) {
     if (At(kind)) {
         return Advance();
     }
-    if (!Stopped()) {
+    if (!Stopped() && !At(TokenKind::Invalid)) {
         // A missing terminator is reported where it belongs, right after the previous token;
         // anything else at the unexpected token.
         const SourceRange where = IsCloser(kind) ? AfterPrevious() : Peek().range;
@@ -133,7 +133,7 @@ std::optional<Identifier> Parser::ExpectIdentifier(std::string_view context) {
         const Token& t = Advance();
         return Identifier{std::string(t.text), t.range};
     }
-    if (!Stopped()) {
+    if (!Stopped() && !At(TokenKind::Invalid)) {
         const bool keyword = Peek().kind >= TokenKind::KwAs;
         diags_.Report(DiagnosticKind::ExpectedIdentifier, Peek().range,
                       "expected a name " + std::string(context) + Found()

@@ -30,6 +30,8 @@ private:
     SourceLoc BeginOfCurrent() const { return Peek().range.begin; }
     SourceRange From(SourceLoc begin) const;
     std::string Found() const; // ", found 'x'" for diagnostics
+    // Diagnostics at the current token. None is reported at an Invalid token: the lexer has
+    // already said what is wrong there, and a second message would only repeat it.
     void ReportAtCurrent(DiagnosticKind kind, std::string message);
     std::string TakeDocComments();
     void WarnAboutUnattachedDocComments();

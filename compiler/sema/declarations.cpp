@@ -34,13 +34,6 @@ private:
     std::unordered_map<std::string, SourceRange> seen_;
 };
 
-void CheckParameters(const std::vector<Parameter>& parameters, DiagnosticEngine& diags) {
-    Scope scope(diags, DiagnosticKind::DuplicateParameter, "parameter");
-    for (const Parameter& p : parameters) {
-        scope.Declare(p.name);
-    }
-}
-
 void CheckArguments(const std::vector<Argument>& arguments, DiagnosticEngine& diags) {
     Scope scope(diags, DiagnosticKind::DuplicateArgument, "named argument");
     for (const Argument& a : arguments) {
@@ -143,6 +136,20 @@ void CheckBody(const Block* body, DiagnosticEngine& diags) {
     }
 }
 
+void CheckExpression(const Expr* e, DiagnosticEngine& diags) {
+    if (e) {
+        ArgumentChecker(diags).Visit(*e);
+    }
+}
+
+void CheckParameters(const std::vector<Parameter>& parameters, DiagnosticEngine& diags) {
+    Scope scope(diags, DiagnosticKind::DuplicateParameter, "parameter");
+    for (const Parameter& p : parameters) {
+        scope.Declare(p.name);
+        CheckExpression(p.defaultValue.get(), diags);
+    }
+}
+
 } // namespace
 
 void CheckDeclarations(const Module& module, DiagnosticEngine& diags) {
@@ -156,8 +163,13 @@ void CheckDeclarations(const Module& module, DiagnosticEngine& diags) {
         items.Declare(item->name);
         for (const Attribute& a : item->attributes) {
             CheckArguments(a.arguments, diags);
+            for (const Argument& arg : a.arguments) {
+                CheckExpression(arg.value.get(), diags);
+            }
         }
-        if (const auto* s = item->As<StructItem>()) {
+        if (const auto* c = item->As<ConstItem>()) {
+            CheckExpression(c->value.get(), diags);
+        } else if (const auto* s = item->As<StructItem>()) {
             Scope fields(diags, DiagnosticKind::DuplicateField, "field");
             for (const Field& f : s->fields) {
                 fields.Declare(f.name);
