@@ -66,6 +66,15 @@ if(AETHER_BUILD_TESTS)
             "Run scripts/install-deps (it makes .venv/ with lit), or pass -DAETHER_LIT=/path/to/lit.")
     endif()
 
+    # Python for test tooling: the venv's interpreter, which has the packages of
+    # tests/requirements.txt.
+    find_program(AETHER_PYTHON NAMES python3 python HINTS ${PROJECT_SOURCE_DIR}/.venv/bin
+        NO_DEFAULT_PATH)
+    if(NOT AETHER_PYTHON)
+        message(FATAL_ERROR "The test tooling's Python (.venv/bin/python3) was not found.\n"
+            "Run scripts/install-deps, or pass -DAETHER_PYTHON=/path/to/python3.")
+    endif()
+
     find_program(AETHER_CLANG_FORMAT NAMES clang-format-19 clang-format)
     if(NOT AETHER_CLANG_FORMAT)
         message(FATAL_ERROR "clang-format was not found (the test suite checks formatting).\n"

@@ -9,3 +9,14 @@ set_tests_properties(format PROPERTIES ENVIRONMENT "CLANG_FORMAT=${AETHER_CLANG_
 add_test(NAME cmake.missing_dependency
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake/missing_dependency.sh
             ${CMAKE_COMMAND} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/missing_dependency)
+
+# Every aeth example in the documentation is accepted by `aethc check`.
+add_test(NAME docs.examples
+    COMMAND ${AETHER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_examples.py $<TARGET_FILE:aethc>
+            ${PROJECT_SOURCE_DIR}/docs/language.md ${PROJECT_SOURCE_DIR}/README.md)
+
+# Every diagnostic code is documented and has a lit test.
+add_test(NAME docs.diagnostic_codes
+    COMMAND ${AETHER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_diagnostic_codes.py
+            ${PROJECT_SOURCE_DIR}/compiler/frontend/diagnostic_codes.def
+            ${PROJECT_SOURCE_DIR}/docs/diagnostics.md ${CMAKE_CURRENT_SOURCE_DIR}/lit)
