@@ -7,3 +7,4 @@ function(aether_add_benchmark name)
 endfunction()
 
 aether_add_benchmark(bench_raycast SOURCES raycast_bench.cpp DEPENDS aether_rt)
+aether_add_benchmark(bench_check SOURCES check_bench.cpp DEPENDS aether_frontend aether_sema)
