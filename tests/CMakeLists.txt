@@ -20,3 +20,8 @@ add_test(NAME docs.diagnostic_codes
     COMMAND ${AETHER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_diagnostic_codes.py
             ${PROJECT_SOURCE_DIR}/compiler/frontend/diagnostic_codes.def
             ${PROJECT_SOURCE_DIR}/docs/diagnostics.md ${CMAKE_CURRENT_SOURCE_DIR}/lit)
+
+# The standard library checks cleanly (no errors, no warnings).
+file(GLOB_RECURSE aether_stdlib_modules CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/stdlib/*.aeth)
+add_test(NAME stdlib.check COMMAND aethc check ${aether_stdlib_modules})
+set_tests_properties(stdlib.check PROPERTIES FAIL_REGULAR_EXPRESSION "warning:")

@@ -2,6 +2,7 @@ aether_add_library(aether_driver
     SOURCES
         driver.cpp
         internal_error.cpp
+        module_search_path.cpp
         not_implemented.cpp
         check_command.cpp
         compile_command.cpp
@@ -13,6 +14,9 @@ aether_add_library(aether_driver
         aether_codegen_llvm
         aether_version
         CLI11::CLI11)
+
+target_compile_definitions(aether_driver PRIVATE
+    AETHER_STDLIB_PARENT_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(aethc main.cpp)
 target_link_libraries(aethc PRIVATE aether_driver aether_warnings)

@@ -1,10 +1,9 @@
 #include "driver/command.h"
+#include "driver/module_search_path.h"
 #include "frontend/ast_dump.h"
 #include "frontend/diagnostic_printer.h"
-#include "frontend/lexer.h"
-#include "frontend/parser.h"
-#include "frontend/source_reader.h"
-#include "sema/declarations.h"
+#include "sema/check.h"
+#include "sema/module_loader.h"
 
 #include <CLI/CLI.hpp>
 #include <unistd.h>
@@ -25,6 +24,7 @@ struct CheckOptions {
     int errorLimit = 20;
     std::string diagnosticsFormat = "text";
     bool dumpAst = false;
+    bool parseOnly = false;
 };
 
 // Colour only when stderr is a terminal and the user has not opted out (no-color.org).
@@ -35,19 +35,14 @@ bool UseColor() {
 ExitCode RunCheck(const CheckOptions& opts, std::ostream& out, std::ostream& err) {
     frontend::SourceManager sources;
     frontend::DiagnosticEngine diags(uint32_t(opts.errorLimit));
-    for (const std::string& path : opts.files) {
-        if (diags.LimitReached()) {
-            break;
-        }
-        const frontend::SourceFile* file = frontend::ReadSourceFile(path, sources, diags);
-        if (!file) {
-            continue;
-        }
-        const std::vector<frontend::Token> tokens = frontend::Lex(*file, diags);
-        const frontend::Module module = frontend::Parse(*file, tokens, diags);
-        sema::CheckDeclarations(module, diags);
-        if (opts.dumpAst) {
-            frontend::DumpAst(module, *file, out);
+    const sema::LoadOptions load{ModuleSearchPath(opts.includeDirs), {}, !opts.parseOnly};
+    const sema::Program program = sema::LoadProgram(opts.files, load, sources, diags);
+    if (!opts.parseOnly) {
+        sema::CheckProgram(program, diags);
+    }
+    if (opts.dumpAst) {
+        for (size_t i = 0; i < program.rootCount; ++i) {
+            frontend::DumpAst(program.modules[i]->ast, *program.modules[i]->file, out);
         }
     }
     if (opts.diagnosticsFormat == "json") {
@@ -65,7 +60,9 @@ Subcommand AddCheckCommand(CLI::App& aethc) {
     CLI::App* cmd =
         aethc.add_subcommand("check", "Parse and check .aeth files; report diagnostics");
     cmd->add_option("files", opts->files, ".aeth files to check")->required();
-    cmd->add_option("-I", opts->includeDirs, "Add DIR to the module search path")->type_name("DIR");
+    cmd->add_option("-I", opts->includeDirs,
+                    "Search DIR for imported modules (before the standard library)")
+        ->type_name("DIR");
     cmd->add_option("--error-limit", opts->errorLimit, "Stop after N errors (0: no limit)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
@@ -73,6 +70,8 @@ Subcommand AddCheckCommand(CLI::App& aethc) {
         ->check(CLI::IsMember({"text", "json"}))
         ->capture_default_str();
     cmd->add_flag("--dump-ast", opts->dumpAst, "Print the syntax tree of each file");
+    cmd->add_flag("--parse-only", opts->parseOnly,
+                  "Check the syntax only: no imports, names or semantic rules");
     return {cmd,
             [opts](std::ostream& out, std::ostream& err) { return RunCheck(*opts, out, err); }};
 }

@@ -1,3 +1,8 @@
 aether_add_library(aether_sema
-    SOURCES declarations.cpp
+    SOURCES
+        builtins.cpp
+        check.cpp
+        declarations.cpp
+        module_loader.cpp
+        resolver.cpp
     DEPENDS aether_frontend)
