@@ -1,8 +1,16 @@
 aether_add_library(aether_sema
     SOURCES
+        body_checker.cpp
+        builtin_calls.cpp
         builtins.cpp
         check.cpp
         declarations.cpp
         module_loader.cpp
-        resolver.cpp
+        type.cpp
     DEPENDS aether_frontend)
+
+aether_add_unit_tests(aether_sema_tests
+    SOURCES
+        builtin_calls_test.cpp
+        type_test.cpp
+    DEPENDS aether_sema)

@@ -1,17 +1,23 @@
 #include "sema/check.h"
 
+#include "sema/body_checker.h"
 #include "sema/declarations.h"
-#include "sema/resolver.h"
 
 namespace aether::sema {
 
 void CheckProgram(const Program& program, frontend::DiagnosticEngine& diags) {
+    ProgramTypes types;
+    for (const auto& module : program.modules) {
+        for (const auto& item : module->ast.items) {
+            types.owners.emplace(item.get(), module.get());
+        }
+    }
     for (const auto& module : program.modules) {
         if (diags.LimitReached()) {
             return;
         }
         CheckDeclarations(module->ast, diags);
-        ResolveNames(*module, diags);
+        CheckBodies(*module, types, diags);
     }
 }
 

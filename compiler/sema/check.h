@@ -1,5 +1,6 @@
-// Semantic analysis of a loaded program, in order: declarations, then names and the rules of
-// each kind of body. Every module of the program is checked, imported ones included.
+// Semantic analysis of a loaded program, in order: declarations, then the bodies (names,
+// types, the rules of each kind of body). Every module of the program is checked, imported
+// ones included.
 #pragma once
 
 #include "frontend/diagnostics.h"
