@@ -185,6 +185,7 @@ public:
             diags_.Report(DiagnosticKind::ConstantNotCall, e.operand->range,
                           "'constant' applies to a call of an external function");
         }
+        constantCall_ = e.operand.get();
         return Visit(*e.operand);
     }
 
@@ -867,6 +868,17 @@ private:
         return false;
     }
 
+    // In a strategy, code the compiler cannot see into (an extern fn, a method of the scene)
+    // can only be used as locally constant: it cannot be differentiated or inverted.
+    void CheckOpaqueCall(const CallExpr& e, const std::string& what) {
+        if (body_ == Body::Strategy && constantCall_ != &e) {
+            diags_.Report(DiagnosticKind::OpaqueCallInStrategy, e.range,
+                          what
+                              + " is opaque to the compiler, so a strategy can only use it as "
+                                "locally constant: write 'constant' before the call");
+        }
+    }
+
     void ReportLoopInStrategy(SourceRange range) {
         if (body_ == Body::Strategy) {
             diags_.Report(DiagnosticKind::LoopInStrategy, range,
@@ -1085,7 +1097,8 @@ private:
     std::vector<std::pair<SourceRange, std::string>> unused_;
     Body body_ = Body::Function;
     ReturnContext returns_;
-    bool quiet_ = false; // resolving a signature's types again: no diagnostics
+    bool quiet_ = false;                 // resolving a signature's types again: no diagnostics
+    const Expr* constantCall_ = nullptr; // the call directly under `constant`, if any
 };
 
 const Type* BodyChecker::VisitCall(const CallExpr& e) {
@@ -1124,6 +1137,9 @@ const Type* BodyChecker::VisitCall(const CallExpr& e) {
             return types_.Unknown();
         }
         if (const Visible* v = FindItem(name->name, name->range)) {
+            if (const auto* x = v->item->As<ExternItem>(); x && !x->isStrategy) {
+                CheckOpaqueCall(e, "the external function '" + name->name + "'");
+            }
             const CallArguments args = CheckArguments(e);
             return CheckItemCall(e, *v, args);
         }
@@ -1166,6 +1182,9 @@ const Type* BodyChecker::VisitCall(const CallExpr& e) {
         }
         // A method of a built-in type.
         const Type* base = Visit(*member->base);
+        if (base == types_.Runtime(RuntimeKind::Scene)) {
+            CheckOpaqueCall(e, "'Scene." + member->member.name + "'");
+        }
         const CallArguments args = CheckArguments(e);
         if (base->IsOpaque()) {
             return base;
