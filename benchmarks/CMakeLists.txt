@@ -7,4 +7,4 @@ function(aether_add_benchmark name)
 endfunction()
 
 aether_add_benchmark(bench_raycast SOURCES raycast_bench.cpp DEPENDS aether_rt)
-aether_add_benchmark(bench_check SOURCES check_bench.cpp DEPENDS aether_frontend aether_sema)
+aether_add_benchmark(bench_check SOURCES check_bench.cpp DEPENDS aether_sema)

@@ -1,9 +1,8 @@
-// Front-end speed: lexing, parsing and declaration checks of a generated 10 000-line module,
+// Front-end speed: lexing, parsing and semantic analysis of a generated 10 000-line module,
 // against a baseline that only scans the same bytes for newlines (the floor of any pass over
 // the text). Report: "check / scan" and the absolute time per module.
-#include "frontend/lexer.h"
-#include "frontend/parser.h"
-#include "sema/declarations.h"
+#include "sema/check.h"
+#include "sema/module_loader.h"
 
 #include <benchmark/benchmark.h>
 
@@ -41,14 +40,12 @@ void BM_CheckModule10kLines(benchmark::State& state) {
     for (auto _ : state) {
         aether::frontend::SourceManager sources;
         aether::frontend::DiagnosticEngine diags;
-        const auto& file = sources.AddFile("bench.aeth", text);
-        const auto tokens = aether::frontend::Lex(file, diags);
-        const auto module = aether::frontend::Parse(file, tokens, diags);
-        aether::sema::CheckDeclarations(module, diags);
+        const auto program = aether::sema::LoadSource("bench.aeth", text, sources, diags);
+        aether::sema::CheckProgram(program, diags);
         if (diags.ErrorCount() != 0) {
             state.SkipWithError("the generated module does not check");
         }
-        benchmark::DoNotOptimize(module.items.size());
+        benchmark::DoNotOptimize(program.modules.size());
     }
     state.SetBytesProcessed(int64_t(state.iterations() * text.size()));
 }

@@ -155,4 +155,18 @@ Program LoadProgram(const std::vector<std::string>& roots, const LoadOptions& op
     return Loader(options, sources, diags).Run(roots);
 }
 
+Program LoadSource(std::string name, std::string text, SourceManager& sources,
+                   DiagnosticEngine& diags) {
+    auto module = std::make_unique<LoadedModule>();
+    module->file = &sources.AddFile(name, std::move(text));
+    module->name = std::move(name);
+    module->tokens = Lex(*module->file, diags);
+    module->ast = frontend::Parse(*module->file, module->tokens, diags);
+    module->imports.assign(module->ast.imports.size(), nullptr);
+    Program program;
+    program.modules.push_back(std::move(module));
+    program.rootCount = 1;
+    return program;
+}
+
 } // namespace aether::sema

@@ -38,4 +38,9 @@ struct LoadOptions {
 Program LoadProgram(const std::vector<std::string>& roots, const LoadOptions& options,
                     frontend::SourceManager& sources, frontend::DiagnosticEngine& diags);
 
+// A program of one module held in memory (tests, fuzzing, benchmarks); imports are not
+// followed, so they resolve to nothing.
+Program LoadSource(std::string name, std::string text, frontend::SourceManager& sources,
+                   frontend::DiagnosticEngine& diags);
+
 } // namespace aether::sema
