@@ -1,7 +1,26 @@
 set(AETHER_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 aether_add_library(aether_rt
     SOURCES
+        film/film.cpp
+        film/image_io.cpp
+        math/transform.cpp
         raycast/embree_raycaster.cpp
+        raycast/scene_raycaster.cpp
+        scene/bsdf_loader.cpp
+        scene/named_materials.cpp
+        scene/node_reader.cpp
+        scene/scene_error.cpp
+        scene/scene_loader.cpp
+        scene/scene_node.cpp
+        scene/spectrum.cpp
+        scene/xml_parser.cpp
+        scene/xml_values.cpp
+        shapes/obj_reader.cpp
+        shapes/ply_reader.cpp
+        shapes/primitives.cpp
+        shapes/serialized_reader.cpp
+        shapes/shape_mesh.cpp
+        shapes/triangle_mesh.cpp
         support/library_versions.cpp
     DEPENDS
         embree
@@ -12,6 +31,24 @@ aether_add_library(aether_rt
 
 aether_add_unit_tests(aether_rt_tests
     SOURCES
+        film/film_test.cpp
+        math/frame_test.cpp
+        math/transform_test.cpp
+        math/vector_test.cpp
         raycast/embree_raycaster_test.cpp
+        raycast/scene_raycaster_test.cpp
+        sampler/pcg32_test.cpp
+        scene/scene_errors_test.cpp
+        scene/scene_loader_test.cpp
+        scene/spectrum_test.cpp
+        scene/xml_values_test.cpp
+        shapes/shapes_test.cpp
         support/library_versions_test.cpp
     DEPENDS aether_rt)
+
+# Tests find their input files (tests/data/) through this definition, never an absolute path.
+if(TARGET aether_rt_tests)
+    target_compile_definitions(aether_rt_tests PRIVATE
+        AETHER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+        AETHER_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+endif()

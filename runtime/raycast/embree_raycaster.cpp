@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <utility>
 
@@ -46,6 +47,77 @@ RTCRay ToEmbree(const Ray& ray) {
     return r;
 }
 
+// The nearest root of |o + t d - c|^2 = r^2 in (tMin, tMax), in double precision: float loses
+// the small root when the ray starts far from a small sphere.
+std::optional<float> IntersectSphere(const Sphere& s, Vec3f o, Vec3f d, float tMin, float tMax) {
+    const double ox = double(o.x) - s.center.x, oy = double(o.y) - s.center.y,
+                 oz = double(o.z) - s.center.z;
+    const double a = double(d.x) * d.x + double(d.y) * d.y + double(d.z) * d.z;
+    const double b = 2 * (ox * d.x + oy * d.y + oz * d.z);
+    const double c = ox * ox + oy * oy + oz * oz - double(s.radius) * s.radius;
+    const double discriminant = b * b - 4 * a * c;
+    if (discriminant < 0 || a == 0) {
+        return std::nullopt;
+    }
+    // Numerically stable roots (no cancellation between -b and the square root).
+    const double q = -0.5 * (b + std::copysign(std::sqrt(discriminant), b));
+    double t0 = q / a, t1 = q != 0 ? c / q : t0;
+    if (t0 > t1) {
+        std::swap(t0, t1);
+    }
+    for (double t : {t0, t1}) {
+        if (t > tMin && t < tMax) {
+            return static_cast<float>(t);
+        }
+    }
+    return std::nullopt;
+}
+
+void SphereBounds(const RTCBoundsFunctionArguments* args) {
+    const auto* spheres = static_cast<const Sphere*>(args->geometryUserPtr);
+    const Sphere& s = spheres[args->primID];
+    *args->bounds_o = {s.center.x - s.radius, s.center.y - s.radius, s.center.z - s.radius, 0,
+                       s.center.x + s.radius, s.center.y + s.radius, s.center.z + s.radius, 0};
+}
+
+// Only single rays reach these callbacks (the raycaster issues rtcIntersect1/rtcOccluded1).
+void SphereIntersect(const RTCIntersectFunctionNArguments* args) {
+    if (args->N != 1 || args->valid[0] == 0) {
+        return;
+    }
+    const auto* spheres = static_cast<const Sphere*>(args->geometryUserPtr);
+    const Sphere& s = spheres[args->primID];
+    auto* rayHit = reinterpret_cast<RTCRayHit*>(args->rayhit);
+    RTCRay& ray = rayHit->ray;
+    const Vec3f o{ray.org_x, ray.org_y, ray.org_z}, d{ray.dir_x, ray.dir_y, ray.dir_z};
+    const std::optional<float> t = IntersectSphere(s, o, d, ray.tnear, ray.tfar);
+    if (!t) {
+        return;
+    }
+    const Vec3f n = o + d * *t - s.center;
+    ray.tfar = *t;
+    rayHit->hit.u = 0;
+    rayHit->hit.v = 0;
+    rayHit->hit.Ng_x = n.x;
+    rayHit->hit.Ng_y = n.y;
+    rayHit->hit.Ng_z = n.z;
+    rayHit->hit.primID = args->primID;
+    rayHit->hit.geomID = args->geomID;
+    rayHit->hit.instID[0] = args->context->instID[0];
+}
+
+void SphereOccluded(const RTCOccludedFunctionNArguments* args) {
+    if (args->N != 1 || args->valid[0] == 0) {
+        return;
+    }
+    const auto* spheres = static_cast<const Sphere*>(args->geometryUserPtr);
+    auto* ray = reinterpret_cast<RTCRay*>(args->ray);
+    const Vec3f o{ray->org_x, ray->org_y, ray->org_z}, d{ray->dir_x, ray->dir_y, ray->dir_z};
+    if (IntersectSphere(spheres[args->primID], o, d, ray->tnear, ray->tfar)) {
+        ray->tfar = -std::numeric_limits<float>::infinity();
+    }
+}
+
 } // namespace
 
 EmbreeRaycaster::EmbreeRaycaster() {
@@ -55,6 +127,10 @@ EmbreeRaycaster::EmbreeRaycaster() {
                           + ErrorName(rtcGetDeviceError(nullptr)));
     }
     scene_ = rtcNewScene(device_);
+    // Without the robust flag, Embree's box test computes origin * (1 / direction), which is
+    // 0 * inf = NaN for an axis-aligned ray whose origin lies on a coordinate plane: such rays
+    // (a camera at x = 0 looking along -z) would pass through everything.
+    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
     ThrowIfError("cannot create an Embree scene");
 }
 
@@ -69,13 +145,14 @@ EmbreeRaycaster::~EmbreeRaycaster() {
 
 EmbreeRaycaster::EmbreeRaycaster(EmbreeRaycaster&& other) noexcept
     : device_(std::exchange(other.device_, nullptr)), scene_(std::exchange(other.scene_, nullptr)),
-      committed_(std::exchange(other.committed_, false)) {}
+      committed_(std::exchange(other.committed_, false)), spheres_(std::move(other.spheres_)) {}
 
 EmbreeRaycaster& EmbreeRaycaster::operator=(EmbreeRaycaster&& other) noexcept {
     EmbreeRaycaster old(std::move(*this));
     device_ = std::exchange(other.device_, nullptr);
     scene_ = std::exchange(other.scene_, nullptr);
     committed_ = std::exchange(other.committed_, false);
+    spheres_ = std::move(other.spheres_);
     return *this;
 }
 
@@ -115,6 +192,29 @@ uint32_t EmbreeRaycaster::AddTriangleMesh(std::span<const Vec3f> positions,
     uint32_t id = rtcAttachGeometry(scene_, geometry);
     rtcReleaseGeometry(geometry);
     ThrowIfError("cannot attach a triangle mesh");
+    return id;
+}
+
+uint32_t EmbreeRaycaster::AddSpheres(std::span<const Sphere> spheres) {
+    if (committed_) {
+        throw EmbreeError("spheres were added after the scene was committed");
+    }
+    for (const Sphere& s : spheres) {
+        if (!(s.radius > 0)) {
+            throw EmbreeError("a sphere's radius must be positive");
+        }
+    }
+    spheres_.push_back(std::make_unique<std::vector<Sphere>>(spheres.begin(), spheres.end()));
+    RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(spheres.size()));
+    rtcSetGeometryUserData(geometry, spheres_.back()->data());
+    rtcSetGeometryBoundsFunction(geometry, SphereBounds, nullptr);
+    rtcSetGeometryIntersectFunction(geometry, SphereIntersect);
+    rtcSetGeometryOccludedFunction(geometry, SphereOccluded);
+    rtcCommitGeometry(geometry);
+    uint32_t id = rtcAttachGeometry(scene_, geometry);
+    rtcReleaseGeometry(geometry);
+    ThrowIfError("cannot attach spheres");
     return id;
 }
 

@@ -1,14 +1,18 @@
-// Ray casting against triangle meshes with Embree 3 (single rays; packets come with schedules).
+// Ray casting against triangle meshes and analytic spheres with Embree 3 (single rays; packets
+// come with schedules).
 #pragma once
 
 #include "math/vector.h"
+#include "shapes/triangle_mesh.h"
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 // Embree's handles are opaque pointers; spelling them here keeps <embree3/rtcore.h> out of users.
 struct RTCDeviceTy;
@@ -25,15 +29,18 @@ struct Ray {
 
 struct RayHit {
     float t = 0;
-    // Barycentric coordinates of the hit with respect to vertices 1 and 2 of the triangle.
+    // Barycentric coordinates of the hit with respect to vertices 1 and 2 of the triangle
+    // (0 for spheres).
     float b1 = 0, b2 = 0;
     uint32_t geometryId = 0;
     uint32_t primitiveId = 0;
-    Vec3f ng; // unnormalized geometric normal, (v1 - v0) x (v2 - v0)
+    // Unnormalized geometric normal: (v1 - v0) x (v2 - v0), or hit point - center on a sphere.
+    Vec3f ng;
 };
 
-struct Triangle {
-    uint32_t v0, v1, v2;
+struct Sphere {
+    Vec3f center;
+    float radius = 1;
 };
 
 // Thrown when Embree reports an error (device creation, invalid geometry, ...).
@@ -55,6 +62,10 @@ public:
     // Must be called before Commit().
     uint32_t AddTriangleMesh(std::span<const Vec3f> positions, std::span<const Triangle> triangles);
 
+    // Adds analytic spheres (an Embree user geometry, exact where a tessellation is not);
+    // returns their geometry id. A ray starting inside a sphere hits its far side.
+    uint32_t AddSpheres(std::span<const Sphere> spheres);
+
     // Builds the acceleration structure; queries are valid only after it.
     void Commit();
 
@@ -67,6 +78,9 @@ private:
     RTCDeviceTy* device_ = nullptr;
     RTCSceneTy* scene_ = nullptr;
     bool committed_ = false;
+    // Embree's sphere callbacks read the spheres from here; the outer vector may grow, the
+    // inner buffers (what Embree holds pointers to) never move.
+    std::vector<std::unique_ptr<std::vector<Sphere>>> spheres_;
 };
 
 } // namespace aether::rt

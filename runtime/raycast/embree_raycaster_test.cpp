@@ -65,3 +65,49 @@ TEST_CASE("a moved raycaster keeps its scene", "[raycast]") {
     assigned = std::move(moved);
     CHECK(assigned.Occluded({{0.25f, 0.25f, 1.0f}, {0, 0, -1}}));
 }
+
+TEST_CASE("axis-aligned rays from a coordinate plane hit", "[raycast]") {
+    // A horizontal square at y = 1; rays along +y from points with x = 0 or z = 0 exactly.
+    const std::array<Vec3f, 4> square = {Vec3f{-1, 1, -1}, Vec3f{1, 1, -1}, Vec3f{1, 1, 1},
+                                         Vec3f{-1, 1, 1}};
+    const std::array<Triangle, 2> triangles = {Triangle{0, 1, 2}, Triangle{2, 3, 0}};
+    EmbreeRaycaster rc;
+    rc.AddTriangleMesh(square, triangles);
+    rc.Commit();
+    for (Vec3f o : {Vec3f{0, 0, 0}, Vec3f{0, 0, 0.5f}, Vec3f{0.5f, 0, 0}}) {
+        const auto hit = rc.Intersect({o, {0, 1, 0}});
+        REQUIRE(hit);
+        CHECK(hit->t == Approx(1.0f));
+        CHECK(rc.Occluded({o, {0, 1, 0}}));
+    }
+}
+
+TEST_CASE("analytic spheres are hit from outside and inside", "[raycast]") {
+    EmbreeRaycaster rc;
+    const std::array<Sphere, 2> spheres = {Sphere{{0, 0, 0}, 1}, Sphere{{5, 0, 0}, 0.5f}};
+    REQUIRE(rc.AddSpheres(spheres) == 0);
+    rc.Commit();
+    const auto outside = rc.Intersect({{0, 0, 3}, {0, 0, -1}});
+    REQUIRE(outside);
+    CHECK(outside->t == Approx(2.0f));
+    CHECK(outside->primitiveId == 0);
+    CHECK(Normalize(outside->ng).z == Approx(1.0f));
+    const auto inside = rc.Intersect({{0, 0, 0}, {1, 0, 0}});
+    REQUIRE(inside);
+    CHECK(inside->t == Approx(1.0f));
+    const auto second = rc.Intersect({{5, 0, 3}, {0, 0, -1}});
+    REQUIRE(second);
+    CHECK(second->primitiveId == 1);
+    CHECK(second->t == Approx(2.5f));
+    CHECK_FALSE(rc.Intersect({{0, 2, 3}, {0, 0, -1}}));
+    CHECK(rc.Occluded({{0, 0, 3}, {0, 0, -1}, 0, 2.5f}));
+    CHECK_FALSE(rc.Occluded({{0, 0, 3}, {0, 0, -1}, 0, 1.5f}));
+    // A small sphere far away keeps its near root (computed in double precision).
+    EmbreeRaycaster far;
+    const std::array<Sphere, 1> tiny = {Sphere{{0, 0, -1e4f}, 1e-3f}};
+    far.AddSpheres(tiny);
+    far.Commit();
+    const auto hit = far.Intersect({{0, 0, 0}, {0, 0, -1}});
+    REQUIRE(hit);
+    CHECK(hit->t == Approx(1e4f - 1e-3f).epsilon(1e-7));
+}

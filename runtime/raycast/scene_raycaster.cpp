@@ -1,0 +1,153 @@
+#include "raycast/scene_raycaster.h"
+
+#include "shapes/shape_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace aether::rt {
+
+namespace {
+
+// A sphere under to_world: the transform must be a rotation and uniform scale plus a
+// translation (what keeps a sphere a sphere).
+Sphere TransformSphere(const ShapeDesc& shape) {
+    const Transform& t = shape.toWorld;
+    const Vec3f ex = t.ApplyVector({1, 0, 0}), ey = t.ApplyVector({0, 1, 0}),
+                ez = t.ApplyVector({0, 0, 1});
+    const float sx = Length(ex), sy = Length(ey), sz = Length(ez);
+    const float tolerance = 1e-4f * std::max({sx, sy, sz});
+    if (std::abs(sx - sy) > tolerance || std::abs(sx - sz) > tolerance
+        || std::abs(Dot(ex, ey)) > tolerance * sx || std::abs(Dot(ex, ez)) > tolerance * sx
+        || std::abs(Dot(ey, ez)) > tolerance * sx) {
+        throw SceneError(shape.where, "a sphere's to_world may only translate, rotate and scale "
+                                      "uniformly");
+    }
+    return {t.ApplyPoint(shape.center), shape.radius * sx};
+}
+
+// A shading frame around n whose first axis follows `dpdu` (made orthogonal to n), so that
+// anisotropic BSDFs (alpha_u, alpha_v) align with the surface parameterization as in Mitsuba;
+// an arbitrary frame where dpdu is degenerate or parallel to n.
+Frame FrameAlong(Vec3f n, Vec3f dpdu) {
+    const Vec3f tangent = dpdu - n * Dot(n, dpdu);
+    if (!(LengthSquared(tangent) > 1e-12f * LengthSquared(dpdu))) {
+        return Frame::FromZ(n);
+    }
+    const Vec3f s = Normalize(tangent);
+    return {s, Cross(n, s), n};
+}
+
+// dp/du of a triangle under its uv parameterization (pbrt's formula); zero when degenerate.
+Vec3f TriangleDpdu(Vec3f p0, Vec3f p1, Vec3f p2, Vec2f uv0, Vec2f uv1, Vec2f uv2) {
+    const Vec2f duv02 = uv0 - uv2, duv12 = uv1 - uv2;
+    const float det = duv02.x * duv12.y - duv02.y * duv12.x;
+    if (std::abs(det) < 1e-12f) {
+        return {};
+    }
+    return ((p0 - p2) * duv12.y - (p1 - p2) * duv02.y) / det;
+}
+
+} // namespace
+
+SceneRaycaster::SceneRaycaster(const SceneDescription& scene) {
+    shapeMesh_.assign(scene.shapes.size(), -1);
+    for (size_t i = 0; i < scene.shapes.size(); ++i) {
+        const ShapeDesc& shape = scene.shapes[i];
+        Geometry g;
+        g.shape = static_cast<int>(i);
+        g.material = shape.bsdf;
+        g.emitter = shape.emitter;
+        uint32_t id = 0;
+        if (shape.type == ShapeDesc::Type::Sphere) {
+            g.sphere = TransformSphere(shape);
+            g.flipNormals = shape.flipNormals;
+            id = raycaster_.AddSpheres({&g.sphere, 1});
+            bounds_.Extend(g.sphere.center
+                           - Vec3f(g.sphere.radius, g.sphere.radius, g.sphere.radius));
+            bounds_.Extend(g.sphere.center
+                           + Vec3f(g.sphere.radius, g.sphere.radius, g.sphere.radius));
+            ++sphereCount_;
+        } else {
+            TriangleMesh mesh = BuildShapeMesh(shape);
+            id = raycaster_.AddTriangleMesh(mesh.positions, mesh.triangles);
+            bounds_.Extend(mesh.Bounds());
+            triangleCount_ += mesh.triangles.size();
+            g.mesh = static_cast<int>(meshes_.size());
+            shapeMesh_[i] = g.mesh;
+            meshes_.push_back(std::move(mesh));
+        }
+        if (id >= geometries_.size()) {
+            geometries_.resize(id + 1);
+        }
+        geometries_[id] = g;
+    }
+    raycaster_.Commit();
+}
+
+const TriangleMesh& SceneRaycaster::Mesh(int shape) const {
+    static const TriangleMesh kEmpty;
+    const int mesh = shapeMesh_.at(static_cast<size_t>(shape));
+    return mesh < 0 ? kEmpty : meshes_[static_cast<size_t>(mesh)];
+}
+
+bool SceneRaycaster::Occluded(const Ray& ray) const {
+    return raycaster_.Occluded(ray);
+}
+
+std::optional<SurfaceHit> SceneRaycaster::Intersect(const Ray& ray) const {
+    const std::optional<RayHit> hit = raycaster_.Intersect(ray);
+    if (!hit) {
+        return std::nullopt;
+    }
+    const Geometry& g = geometries_[hit->geometryId];
+    SurfaceHit s;
+    s.t = hit->t;
+    s.shape = g.shape;
+    s.material = g.material;
+    s.emitter = g.emitter;
+    s.primitive = hit->primitiveId;
+    if (g.mesh < 0) {
+        s.kind = SurfaceHit::Kind::Sphere;
+        s.center = g.sphere.center;
+        s.radius = g.sphere.radius;
+        const Vec3f n = Normalize(hit->ng);
+        s.ng = g.flipNormals ? -n : n;
+        // dp/du runs along the azimuth (Mitsuba's sphere parameterization, below).
+        s.shading = FrameAlong(s.ng, {-n.y, n.x, 0});
+        // Mitsuba's sphere parameterization: u the azimuth / 2 pi, v the polar angle / pi.
+        const float phi = std::atan2(n.y, n.x);
+        s.uv = {(phi < 0 ? phi + 2 * std::numbers::pi_v<float> : phi)
+                    / (2 * std::numbers::pi_v<float>),
+                std::acos(std::clamp(n.z, -1.0f, 1.0f)) / std::numbers::pi_v<float>};
+        return s;
+    }
+    const TriangleMesh& mesh = meshes_[static_cast<size_t>(g.mesh)];
+    const Triangle& tri = mesh.triangles[hit->primitiveId];
+    s.p0 = mesh.positions[tri.v0];
+    s.p1 = mesh.positions[tri.v1];
+    s.p2 = mesh.positions[tri.v2];
+    s.b1 = hit->b1;
+    s.b2 = hit->b2;
+    const float b0 = 1 - s.b1 - s.b2;
+    s.ng = Normalize(Cross(s.p1 - s.p0, s.p2 - s.p0));
+    Vec3f ns = s.ng;
+    if (!mesh.normals.empty()) {
+        const Vec3f n =
+            mesh.normals[tri.v0] * b0 + mesh.normals[tri.v1] * s.b1 + mesh.normals[tri.v2] * s.b2;
+        if (LengthSquared(n) > 0) {
+            ns = Normalize(n);
+        }
+    }
+    // Without texture coordinates the barycentrics parameterize the triangle, as in Mitsuba.
+    const bool hasUvs = !mesh.uvs.empty();
+    const Vec2f uv0 = hasUvs ? mesh.uvs[tri.v0] : Vec2f{0, 0};
+    const Vec2f uv1 = hasUvs ? mesh.uvs[tri.v1] : Vec2f{1, 0};
+    const Vec2f uv2 = hasUvs ? mesh.uvs[tri.v2] : Vec2f{0, 1};
+    s.uv = uv0 * b0 + uv1 * s.b1 + uv2 * s.b2;
+    s.shading = FrameAlong(ns, TriangleDpdu(s.p0, s.p1, s.p2, uv0, uv1, uv2));
+    return s;
+}
+
+} // namespace aether::rt

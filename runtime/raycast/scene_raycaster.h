@@ -1,0 +1,73 @@
+// A loaded scene's geometry in Embree: every shape's mesh (or analytic sphere), and ray queries
+// that return the locally constant record generated code needs at a hit. Sampling code
+// recomputes the hit point from the triangle's vertices (or the sphere) and the ray, which is
+// where its geometry terms come from; the record itself does not depend on where in the
+// triangle the ray landed, apart from the interpolated shading quantities.
+#pragma once
+
+#include "math/bounds.h"
+#include "math/frame.h"
+#include "math/vector.h"
+#include "raycast/embree_raycaster.h"
+#include "scene/scene_description.h"
+#include "shapes/triangle_mesh.h"
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace aether::rt {
+
+struct SurfaceHit {
+    enum class Kind : uint8_t { Triangle, Sphere };
+    Kind kind = Kind::Triangle;
+    float t = 0;
+    Vec3f p0, p1, p2;       // world-space triangle vertices (triangles)
+    Vec3f center;           // sphere
+    float radius = 0;       // sphere
+    float b1 = 0, b2 = 0;   // barycentrics of the hit for vertices 1 and 2 (triangles)
+    Vec3f ng;               // unit geometric normal on the shape's front side
+    Frame shading;          // around the interpolated vertex normal (ng without normals),
+                            // its s axis along dp/du
+    Vec2f uv;               // interpolated texture coordinates (barycentrics without them)
+    int shape = -1;         // index into SceneDescription::shapes
+    int material = -1;      // index into SceneDescription::bsdfs
+    int emitter = -1;       // index into SceneDescription::emitters, -1 when not emissive
+    uint32_t primitive = 0; // triangle index within the shape's mesh
+};
+
+class SceneRaycaster {
+public:
+    // Reads every shape's mesh and builds the acceleration structure; throws SceneError for a
+    // bad mesh file or a sphere under a transform that does not keep it a sphere.
+    explicit SceneRaycaster(const SceneDescription& scene);
+
+    // Safe to call from many threads at once; neither query allocates.
+    std::optional<SurfaceHit> Intersect(const Ray& ray) const;
+    bool Occluded(const Ray& ray) const;
+
+    size_t TriangleCount() const { return triangleCount_; }
+    size_t SphereCount() const { return sphereCount_; }
+    const Bounds3f& Bounds() const { return bounds_; }
+    // The world-space mesh of a shape (empty for spheres).
+    const TriangleMesh& Mesh(int shape) const;
+
+private:
+    struct Geometry {
+        int shape = -1;
+        int material = -1;
+        int emitter = -1;
+        bool flipNormals = false; // spheres: the inside is the front
+        int mesh = -1;            // index into meshes_, -1 for a sphere
+        Sphere sphere;
+    };
+
+    EmbreeRaycaster raycaster_;
+    std::vector<TriangleMesh> meshes_;
+    std::vector<int> shapeMesh_;       // per shape: index into meshes_ or -1
+    std::vector<Geometry> geometries_; // indexed by Embree geometry id
+    size_t triangleCount_ = 0, sphereCount_ = 0;
+    Bounds3f bounds_;
+};
+
+} // namespace aether::rt
