@@ -248,20 +248,13 @@ private:
 
     void ReportBadCharacter(size_t begin) {
         const auto c = static_cast<unsigned char>(Peek());
-        if (c == 0) {
-            diags_.Report(DiagnosticKind::NulCharacter, Range(begin, begin + 1),
-                          "null character in source file");
-            ++pos_;
+        if (c == 0 || (c >= 0x80 && Utf8SequenceLength(text_, pos_) == 0)) {
+            SkipTextByte(); // reports the NUL byte or the invalid UTF-8
         } else if (c >= 0x80) {
-            const size_t n = Utf8SequenceLength(text_, pos_);
-            if (n == 0) {
-                SkipInvalidUtf8();
-            } else {
-                pos_ += n;
-                diags_.Report(DiagnosticKind::NonAsciiCharacter, Range(begin, pos_),
-                              "non-ASCII character outside a comment or string; identifiers "
-                              "and operators are ASCII");
-            }
+            pos_ += Utf8SequenceLength(text_, pos_);
+            diags_.Report(DiagnosticKind::NonAsciiCharacter, Range(begin, pos_),
+                          "non-ASCII character outside a comment or string; identifiers "
+                          "and operators are ASCII");
         } else if (c == '&' || c == '|') {
             ++pos_;
             diags_.Report(DiagnosticKind::InvalidCharacter, Range(begin, pos_),
@@ -269,8 +262,10 @@ private:
                               + char(c) + char(c) + "'?");
         } else {
             ++pos_;
-            std::string shown =
-                c >= 0x20 && c < 0x7F ? std::string(1, char(c)) : "\\x" + std::to_string(c);
+            static const char* kHex = "0123456789abcdef";
+            const std::string shown = c >= 0x20 && c < 0x7F
+                                          ? std::string(1, char(c))
+                                          : std::string{'\\', 'x', kHex[c >> 4], kHex[c & 15]};
             diags_.Report(DiagnosticKind::InvalidCharacter, Range(begin, pos_),
                           "invalid character '" + shown + "' in source file");
         }

@@ -84,6 +84,7 @@ TEST_CASE("malformed input is diagnosed and skipped", "[frontend][lexer]") {
     using D = DiagnosticKind;
     CHECK(LexString("a # b").errors == std::vector<D>{D::InvalidCharacter});
     CHECK(LexString("a & b").errors == std::vector<D>{D::InvalidCharacter});
+    CHECK(LexString("a \x01 b").errors == std::vector<D>{D::InvalidCharacter});
     CHECK(LexString("/* never closed").errors == std::vector<D>{D::UnterminatedBlockComment});
     CHECK(LexString("\"never closed\nx").errors == std::vector<D>{D::UnterminatedString});
     CHECK(LexString("\"bad \\q\"").errors == std::vector<D>{D::InvalidEscape});
