@@ -104,7 +104,7 @@ TEST_CASE("long operator chains are bounded by the expression depth", "[frontend
     CHECK(ParseText("fn f() { return " + ok + "; }").errors.empty());
 }
 
-TEST_CASE("if-expressions need else; blocks may end in a value", "[frontend][parser]") {
+TEST_CASE("if-expressions need else, and blocks may end in a value", "[frontend][parser]") {
     CHECK(ParseText("fn f() -> float { let x = if c { 1 } else if d { 2 } else { 3 }; x }")
               .errors.empty());
     CHECK(ParseText("fn f() { let x = if c { 1 }; }").errors

@@ -27,7 +27,7 @@ TEST_CASE("PCG32 advance matches stepping and runs backwards", "[sampler]") {
     CHECK(jumped == Pcg32(7, 3));
 }
 
-TEST_CASE("PCG32 floats lie in [0, 1) with the right mean", "[sampler]") {
+TEST_CASE("PCG32 floats lie in the unit interval, 1 excluded, with the right mean", "[sampler]") {
     Pcg32 rng(1, 1);
     double sum = 0;
     const int n = 100000;

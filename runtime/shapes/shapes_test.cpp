@@ -93,7 +93,7 @@ TEST_CASE("built-in shapes have Mitsuba's extent, area and orientation", "[shape
     }
 }
 
-TEST_CASE("flip_normals reverses winding and normals; to_world moves both", "[shapes]") {
+TEST_CASE("flip_normals reverses winding and normals, to_world moves both", "[shapes]") {
     ShapeDesc shape;
     shape.type = ShapeDesc::Type::Rectangle;
     shape.toWorld = Transform::Translate({0, 0, 2}) * Transform::Scale({2, 1, 1});
