@@ -82,3 +82,15 @@ TEST_CASE("JSON diagnostics escape user text", "[frontend][diagnostics]") {
              "\"notes\": []}\n"
              "]}\n");
 }
+
+TEST_CASE("colour is added only when asked for", "[frontend][diagnostics]") {
+    SourceManager sm;
+    const SourceFile& f = sm.AddFile("a.aeth", "x");
+    DiagnosticEngine diags;
+    diags.Report(DiagnosticKind::InvalidCharacter, Range(f, 0, 1), "bad");
+    std::ostringstream plain, colored;
+    PrintText(diags.Diagnostics(), sm, {false}, plain);
+    PrintText(diags.Diagnostics(), sm, {true}, colored);
+    CHECK(plain.str().find('\x1b') == std::string::npos);
+    CHECK_THAT(colored.str(), Catch::Matchers::Contains("\x1b[1;31merror"));
+}
