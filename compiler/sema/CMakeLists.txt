@@ -4,8 +4,13 @@ aether_add_library(aether_sema
         builtin_calls.cpp
         builtins.cpp
         check.cpp
+        check_calls.cpp
+        check_expressions.cpp
+        check_statements.cpp
+        check_types.cpp
         declarations.cpp
         module_loader.cpp
+        name_lookup.cpp
         type.cpp
     DEPENDS aether_frontend)
 
