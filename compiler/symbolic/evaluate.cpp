@@ -1,0 +1,223 @@
+#include "symbolic/evaluate.h"
+
+#include "symbolic/context.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace aether::symbolic {
+namespace {
+
+class Evaluator {
+public:
+    explicit Evaluator(const Bindings& b) : bindings_(b) {}
+
+    Value Eval(Expr e) {
+        if (auto it = memo_.find(e.get()); it != memo_.end()) {
+            return it->second;
+        }
+        Value v = Compute(e);
+        memo_.emplace(e.get(), v);
+        return v;
+    }
+
+private:
+    double S(Expr e) { return Eval(e)[0]; }
+
+    static Value Real(double x) { return Value::Scalar(x); }
+    static Value Boolean(bool b) { return Value{Shape::Bool(), {b ? 1.0 : 0.0}}; }
+
+    Value Compute(Expr e) {
+        const auto op = [&](std::size_t i) { return S(e->operand(i)); };
+        switch (e->kind()) {
+        case NodeKind::Literal:
+            return e->shape().IsBool() ? Boolean(!e->value().IsZero())
+                                       : Real(e->value().ToDouble());
+        case NodeKind::Constant:
+            return Real(std::numbers::pi);
+        case NodeKind::Uniform: {
+            const auto i = static_cast<std::size_t>(e->index());
+            if (i >= bindings_.uniforms.size()) {
+                throw std::invalid_argument("Evaluate: no value for u" + std::to_string(i));
+            }
+            return Real(bindings_.uniforms[i]);
+        }
+        case NodeKind::Parameter: {
+            auto it = bindings_.parameters.find(e->name());
+            if (it == bindings_.parameters.end() || !(it->second.shape == e->shape())) {
+                throw std::invalid_argument("Evaluate: no " + e->shape().ToString()
+                                            + " value for parameter " + e->name());
+            }
+            return it->second;
+        }
+        case NodeKind::Wild:
+            throw std::invalid_argument("Evaluate: a pattern variable has no value");
+        case NodeKind::Add: {
+            Value sum{e->shape(), {}};
+            for (Expr x : e->operands()) {
+                const Value v = Eval(x);
+                for (int i = 0; i < sum.shape.Size(); ++i) {
+                    sum[i] += v[i];
+                }
+            }
+            return sum;
+        }
+        case NodeKind::Mul: {
+            double scale = 1;
+            Value result = Real(1);
+            for (Expr x : e->operands()) {
+                const Value v = Eval(x);
+                if (v.shape.IsScalar()) {
+                    scale *= v[0];
+                } else {
+                    result = v;
+                }
+            }
+            for (int i = 0; i < result.shape.Size(); ++i) {
+                result[i] *= scale;
+            }
+            return result;
+        }
+        case NodeKind::Pow:
+            return Real(std::pow(op(0), op(1)));
+        case NodeKind::Exp:
+            return Real(std::exp(op(0)));
+        case NodeKind::Log:
+            return Real(std::log(op(0)));
+        case NodeKind::Sin:
+            return Real(std::sin(op(0)));
+        case NodeKind::Cos:
+            return Real(std::cos(op(0)));
+        case NodeKind::Tan:
+            return Real(std::tan(op(0)));
+        case NodeKind::Asin:
+            return Real(std::asin(op(0)));
+        case NodeKind::Acos:
+            return Real(std::acos(op(0)));
+        case NodeKind::Atan:
+            return Real(std::atan(op(0)));
+        case NodeKind::Atan2:
+            return Real(std::atan2(op(0), op(1)));
+        case NodeKind::Abs:
+            return Real(std::fabs(op(0)));
+        case NodeKind::Sign: {
+            const double x = op(0);
+            return Real(std::isnan(x) ? x : static_cast<double>((x > 0) - (x < 0)));
+        }
+        case NodeKind::Min:
+            return Real(std::fmin(op(0), op(1)));
+        case NodeKind::Max:
+            return Real(std::fmax(op(0), op(1)));
+        case NodeKind::Select:
+            return op(0) != 0 ? Eval(e->operand(1)) : Eval(e->operand(2));
+        case NodeKind::Lt:
+            return Boolean(op(0) < op(1));
+        case NodeKind::Le:
+            return Boolean(op(0) <= op(1));
+        case NodeKind::Eq:
+            return Boolean(op(0) == op(1));
+        case NodeKind::Ne:
+            return Boolean(op(0) != op(1));
+        case NodeKind::And:
+            return Boolean(op(0) != 0 && op(1) != 0);
+        case NodeKind::Or:
+            return Boolean(op(0) != 0 || op(1) != 0);
+        case NodeKind::Not:
+            return Boolean(op(0) == 0);
+        case NodeKind::MakeVector: {
+            Value v{e->shape(), {}};
+            for (std::size_t i = 0; i < e->arity(); ++i) {
+                v[static_cast<int>(i)] = op(i);
+            }
+            return v;
+        }
+        case NodeKind::MakeMatrix: {
+            Value m{e->shape(), {}};
+            const int rows = e->shape().rows;
+            for (std::size_t c = 0; c < e->arity(); ++c) {
+                const Value col = Eval(e->operand(c));
+                for (int r = 0; r < rows; ++r) {
+                    m[static_cast<int>(c) * rows + r] = col[r];
+                }
+            }
+            return m;
+        }
+        case NodeKind::Index: {
+            const Value v = Eval(e->operand(0));
+            Value r{e->shape(), {}};
+            const int n = e->shape().Size();
+            for (int i = 0; i < n; ++i) {
+                r[i] = v[e->index() * n + i];
+            }
+            return r;
+        }
+        case NodeKind::Dot: {
+            const Value a = Eval(e->operand(0));
+            const Value b = Eval(e->operand(1));
+            double d = 0;
+            for (int i = 0; i < a.shape.rows; ++i) {
+                d += a[i] * b[i];
+            }
+            return Real(d);
+        }
+        case NodeKind::Cross: {
+            const Value a = Eval(e->operand(0));
+            const Value b = Eval(e->operand(1));
+            return Value::Vector(
+                {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]});
+        }
+        case NodeKind::MatVec: {
+            const Value m = Eval(e->operand(0));
+            const Value v = Eval(e->operand(1));
+            Value r{e->shape(), {}};
+            const int rows = m.shape.rows;
+            for (int c = 0; c < m.shape.cols; ++c) {
+                for (int i = 0; i < rows; ++i) {
+                    r[i] += m[c * rows + i] * v[c];
+                }
+            }
+            return r;
+        }
+        case NodeKind::Transpose: {
+            const Value m = Eval(e->operand(0));
+            Value t{m.shape, {}};
+            const int n = m.shape.rows;
+            for (int c = 0; c < n; ++c) {
+                for (int r = 0; r < n; ++r) {
+                    t[r * n + c] = m[c * n + r];
+                }
+            }
+            return t;
+        }
+        }
+        throw std::logic_error("Evaluate: unknown node kind");
+    }
+
+    const Bindings& bindings_;
+    std::unordered_map<const Node*, Value> memo_;
+};
+
+} // namespace
+
+Value Value::Scalar(double x) {
+    return Value{Shape::Scalar(), {x}};
+}
+
+Value Value::Vector(std::vector<double> components) {
+    Value v{Shape::Vector(static_cast<int>(components.size())), {}};
+    for (std::size_t i = 0; i < components.size(); ++i) {
+        v.data[i] = components[i];
+    }
+    return v;
+}
+
+Value Evaluate(Expr e, const Bindings& bindings) {
+    return Evaluator(bindings).Eval(e);
+}
+
+double EvaluateScalar(Expr e, const Bindings& bindings) {
+    return Evaluate(e, bindings)[0];
+}
+
+} // namespace aether::symbolic

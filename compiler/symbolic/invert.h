@@ -1,0 +1,30 @@
+// The inverter: all preimages u of a point x under a strategy's output map f, as expressions
+// in x. The equation f(u) = x is decomposed into sub-equations that are solved in dependency
+// order by an ordered table of patterns (invert_patterns.cpp; docs/symbolic.md lists them).
+// Patterns that have several solutions (both roots of a quadratic, both signs of a square
+// root, every period of an angle) return all of them; the forward-map guard (pdf.h) then keeps
+// those that lie in the unit cube and map back to x.
+#pragma once
+
+#include "symbolic/error.h"
+#include "symbolic/expr.h"
+
+#include <string>
+#include <vector>
+
+namespace aether::symbolic {
+
+struct Preimage {
+    std::vector<Expr> u; // u[j] as an expression in the point
+};
+
+struct Inverse {
+    std::vector<Preimage> preimages;
+    std::vector<std::string> patterns; // the patterns applied, in order (for explain and tests)
+};
+
+// `point` is the parameter standing for x (the shape of `output`). Fails with the
+// subexpression that no pattern could solve.
+Result<Inverse> Invert(Expr output, Expr point);
+
+} // namespace aether::symbolic

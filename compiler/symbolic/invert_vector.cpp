@@ -1,0 +1,207 @@
+// The inverter's vector patterns: piecewise alternatives, scaled unit vectors (ray-plane hits,
+// reflection and refraction half vectors), normalized vectors and linear combinations of
+// constant directions.
+#include "symbolic/context.h"
+#include "symbolic/invert_state.h"
+#include "symbolic/jacobian.h"
+#include "symbolic/ops.h"
+#include "symbolic/simplify.h"
+#include "symbolic/substitute.h"
+
+#include <algorithm>
+#include <bit>
+
+namespace aether::symbolic {
+namespace {
+
+bool IsUnit(Expr v) {
+    return Simplify(Dot(v, v))->IsLiteral(Rational(1));
+}
+
+// The selects on `condition` in e, mapped to their then and else sides.
+void CollectSelects(Expr e, Expr condition, Replacements& thenSide, Replacements& elseSide) {
+    if (e->Is(NodeKind::Select) && e->operand(0) == condition) {
+        thenSide.emplace(e, e->operand(1));
+        elseSide.emplace(e, e->operand(2));
+    }
+    for (Expr x : e->operands()) {
+        CollectSelects(x, condition, thenSide, elseSide);
+    }
+}
+
+// The first select in e, in pre-order (so the choice does not depend on hashing).
+Expr FirstSelect(Expr e) {
+    if (e->Is(NodeKind::Select)) {
+        return e;
+    }
+    for (Expr x : e->operands()) {
+        if (Expr found = FirstSelect(x)) {
+            return found;
+        }
+    }
+    return Expr();
+}
+
+} // namespace
+
+// select(c, a, b) = x: both sides are alternatives (piecewise hoisting), taken consistently in
+// every equation that selects on the same condition; the forward guard keeps a preimage only
+// where the forward map takes the side it was solved for.
+PatternResult Piecewise(const InversionState& s) {
+    for (const Equation& eq : s.equations) {
+        Expr select = FirstSelect(eq.lhs);
+        if (!select) {
+            continue;
+        }
+        Expr condition = select->operand(0);
+        Replacements thenSide;
+        Replacements elseSide;
+        for (const Equation& other : s.equations) {
+            CollectSelects(other.lhs, condition, thenSide, elseSide);
+        }
+        States next;
+        for (const Replacements* side : {&thenSide, &elseSide}) {
+            InversionState n = s;
+            for (Equation& e : n.equations) {
+                e.lhs = Substitute(e.lhs, *side);
+                if (e.lhs->shape().IsScalar()) {
+                    e.lhs = Simplify(e.lhs);
+                }
+            }
+            next.push_back(std::move(n));
+        }
+        return Result<States>(std::move(next));
+    }
+    return std::nullopt;
+}
+
+// o + s h = x with h a unit vector (s any scalar, possibly 1): h = +-normalize(x - o). This is
+// the ray-plane hit (h the direction, s the distance), a point on a sphere around o, and a
+// microfacet reflection -wo + 2 (wo.h) h or refraction -eta wo + s h (h the half vector).
+PatternResult ScaledUnitVector(const InversionState& s) {
+    for (std::size_t i = 0; i < s.equations.size(); ++i) {
+        const Equation& eq = s.equations[i];
+        if (!eq.lhs->shape().IsVector()) {
+            continue;
+        }
+        Context& ctx = eq.lhs->context();
+        Expr offset = Zero(ctx, eq.lhs->shape());
+        Expr scaled = eq.lhs;
+        if (eq.lhs->Is(NodeKind::Add) && eq.lhs->arity() == 2) {
+            for (int k = 0; k < 2; ++k) {
+                if (IsConstant(eq.lhs->operand(static_cast<std::size_t>(k)))) {
+                    offset = eq.lhs->operand(static_cast<std::size_t>(k));
+                    scaled = eq.lhs->operand(static_cast<std::size_t>(1 - k));
+                }
+            }
+        }
+        if (!scaled->Is(NodeKind::Mul) && IsZero(offset)) {
+            continue;
+        }
+        Expr h = scaled->Is(NodeKind::Mul) ? scaled->operands().back() : scaled;
+        if (IsConstant(h) || !IsUnit(h)) {
+            continue;
+        }
+        // The scale is then +-|x - o| with the same sign; it is a new equation unless it is a
+        // function of h alone (the hit distance, 2 wo.h), which becomes a consistency check.
+        Expr distance = Length(eq.rhs - offset);
+        Expr direction = Normalize(eq.rhs - offset);
+        Expr scale = scaled->Is(NodeKind::Mul)
+                         ? Simplify(Mul(std::vector<Expr>(scaled->operands().begin(),
+                                                          scaled->operands().end() - 1)))
+                         : eq.lhs->context().Literal(1);
+        States next;
+        for (int sign : {1, -1}) {
+            std::vector<Equation> parts{{h, sign > 0 ? direction : -direction}};
+            if (!IsConstant(scale)) {
+                parts.push_back({scale, sign > 0 ? distance : -distance});
+            }
+            next.push_back(Replace(s, i, parts));
+        }
+        return Result<States>(std::move(next));
+    }
+    return std::nullopt;
+}
+
+// normalize(v) = x, where v has a constant component c along an axis w (a camera ray
+// (a, b, 1)): v = lambda x with lambda = c / (x.w).
+PatternResult NormalizedVector(const InversionState& s) {
+    for (std::size_t i = 0; i < s.equations.size(); ++i) {
+        const Equation& eq = s.equations[i];
+        Expr l = eq.lhs;
+        if (!l->shape().IsVector() || !l->Is(NodeKind::Mul) || l->arity() != 2) {
+            continue;
+        }
+        Expr scale = l->operand(0);
+        Expr v = l->operand(1);
+        if (!(scale == Pow(Dot(v, v), Rational(-1, 2)))) {
+            continue;
+        }
+        for (const LinearTerm& t : Linearize(v)) {
+            const int axis = AxisOf(t.direction);
+            if (axis >= 0 && IsConstant(t.coefficient) && !IsZero(t.coefficient)) {
+                Expr lambda = t.coefficient / Index(eq.rhs, axis);
+                return Result<States>(States{Replace(s, i, {{v, lambda * eq.rhs}})});
+            }
+        }
+    }
+    return std::nullopt;
+}
+
+// offset + sum_k c_k(u) w_k = x over constant directions w_k: the coefficients from the normal
+// equations G c = W^T (x - offset), G = W^T W. Over the axes these are the components; over an
+// orthonormal frame, G = I and this is the transpose (to_local); over two triangle edges it is
+// the barycentric solve, whose coplanarity guard is the forward check (x must be reproduced).
+PatternResult LinearVector(const InversionState& s) {
+    for (std::size_t i = 0; i < s.equations.size(); ++i) {
+        const Equation& eq = s.equations[i];
+        if (!eq.lhs->shape().IsVector()) {
+            continue;
+        }
+        std::vector<LinearTerm> terms = Linearize(Simplify(eq.lhs));
+        if (std::popcount(Unsolved(s, eq.lhs)) < std::ssize(terms)
+            && !std::all_of(terms.begin(), terms.end(),
+                            [](const LinearTerm& t) { return AxisOf(t.direction) >= 0; })) {
+            terms = RebaseAffine(std::move(terms));
+        }
+        Expr rest = eq.rhs;
+        std::vector<LinearTerm> varying;
+        for (const LinearTerm& t : terms) {
+            if (IsConstant(t.coefficient)) {
+                rest = rest - t.coefficient * t.direction;
+            } else {
+                varying.push_back(t);
+            }
+        }
+        if (varying.empty() || varying.size() > static_cast<std::size_t>(eq.lhs->shape().rows)) {
+            continue;
+        }
+        std::vector<Equation> scalars;
+        bool axes = true;
+        for (const LinearTerm& t : varying) {
+            axes &= AxisOf(t.direction) >= 0;
+        }
+        if (axes) {
+            for (const LinearTerm& t : varying) {
+                scalars.push_back({t.coefficient, Simplify(Index(rest, AxisOf(t.direction)))});
+            }
+        } else {
+            ExprMatrix g(varying.size());
+            std::vector<Expr> b;
+            for (std::size_t a = 0; a < varying.size(); ++a) {
+                for (std::size_t c = 0; c < varying.size(); ++c) {
+                    g[a].push_back(Simplify(Dot(varying[a].direction, varying[c].direction)));
+                }
+                b.push_back(Dot(varying[a].direction, rest));
+            }
+            const std::vector<Expr> solution = Cramer(g, b);
+            for (std::size_t a = 0; a < varying.size(); ++a) {
+                scalars.push_back({varying[a].coefficient, solution[a]});
+            }
+        }
+        return Result<States>(States{Replace(s, i, scalars)});
+    }
+    return std::nullopt;
+}
+
+} // namespace aether::symbolic

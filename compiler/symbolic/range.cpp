@@ -1,0 +1,153 @@
+#include "symbolic/range.h"
+
+#include "symbolic/context.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace aether::symbolic {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const Interval kAll{};
+
+Interval Point(double x) {
+    return {x, x};
+}
+
+Interval Plus(Interval a, Interval b) {
+    return {a.lo + b.lo, a.hi + b.hi};
+}
+
+double SafeMul(double a, double b) {
+    return (a == 0 || b == 0) ? 0 : a * b;
+}
+
+Interval Times(Interval a, Interval b) {
+    const double p[4] = {SafeMul(a.lo, b.lo), SafeMul(a.lo, b.hi), SafeMul(a.hi, b.lo),
+                         SafeMul(a.hi, b.hi)};
+    return {*std::min_element(p, p + 4), *std::max_element(p, p + 4)};
+}
+
+Interval Monotone(Interval a, double (*f)(double)) {
+    return {f(a.lo), f(a.hi)};
+}
+
+Interval Power(Interval base, const Rational& p) {
+    const double e = p.ToDouble();
+    if (p.IsInteger()) {
+        const bool even = p.num() % 2 == 0;
+        if (p.num() > 0) {
+            if (!even || base.lo >= 0) {
+                return {std::pow(base.lo, e), std::pow(base.hi, e)};
+            }
+            if (base.hi <= 0) {
+                return {std::pow(base.hi, e), std::pow(base.lo, e)};
+            }
+            return {0, std::max(std::pow(base.lo, e), std::pow(base.hi, e))};
+        }
+        if (base.lo > 0) {
+            return {std::pow(base.hi, e), std::pow(base.lo, e)};
+        }
+        if (base.hi < 0 && even) {
+            return {std::pow(base.lo, e), std::pow(base.hi, e)};
+        }
+        if (base.hi < 0) {
+            return {std::pow(base.hi, e), std::pow(base.lo, e)};
+        }
+        return even ? Interval{0, kInf} : kAll;
+    }
+    // A fractional power is real only for a non-negative base.
+    const double lo = std::max(base.lo, 0.0);
+    if (base.hi < 0) {
+        return kAll;
+    }
+    return e > 0 ? Interval{std::pow(lo, e), std::pow(base.hi, e)}
+                 : Interval{std::pow(base.hi, e), std::pow(lo, e)};
+}
+
+} // namespace
+
+Interval RangeAnalysis::Of(Expr e) {
+    if (auto it = memo_.find(e.get()); it != memo_.end()) {
+        return it->second;
+    }
+    Interval r = e->shape().IsScalar() ? Compute(e) : kAll;
+    if (std::isnan(r.lo) || std::isnan(r.hi)) {
+        r = kAll;
+    }
+    memo_.emplace(e.get(), r);
+    return r;
+}
+
+Interval RangeAnalysis::Compute(Expr e) {
+    const auto op = [&](std::size_t i) { return Of(e->operand(i)); };
+    constexpr double pi = std::numbers::pi;
+    switch (e->kind()) {
+    case NodeKind::Literal:
+        return Point(e->value().ToDouble());
+    case NodeKind::Constant:
+        return Point(pi);
+    case NodeKind::Uniform:
+        return {0, 1};
+    case NodeKind::Add: {
+        Interval sum = Point(0);
+        for (Expr x : e->operands()) {
+            sum = Plus(sum, Of(x));
+        }
+        return sum;
+    }
+    case NodeKind::Mul: {
+        Interval prod = Point(1);
+        for (Expr x : e->operands()) {
+            prod = Times(prod, Of(x));
+        }
+        return prod;
+    }
+    case NodeKind::Pow:
+        if (e->operand(1)->IsLiteral()) {
+            return Power(op(0), e->operand(1)->value());
+        }
+        return op(0).lo > 0 ? Interval{0, kInf} : kAll;
+    case NodeKind::Exp:
+        return Monotone(op(0), [](double x) { return std::exp(x); });
+    case NodeKind::Log:
+        return op(0).lo > 0 ? Monotone(op(0), [](double x) { return std::log(x); }) : kAll;
+    case NodeKind::Sin:
+    case NodeKind::Cos:
+        return {-1, 1};
+    case NodeKind::Asin:
+        return {-pi / 2, pi / 2};
+    case NodeKind::Acos:
+        return {0, pi};
+    case NodeKind::Atan:
+        return Monotone(op(0), [](double x) { return std::atan(x); });
+    case NodeKind::Atan2:
+        return op(0).lo >= 0 ? Interval{0, pi} : Interval{-pi, pi};
+    case NodeKind::Abs: {
+        const Interval a = op(0);
+        if (a.lo >= 0) {
+            return a;
+        }
+        if (a.hi <= 0) {
+            return {-a.hi, -a.lo};
+        }
+        return {0, std::max(-a.lo, a.hi)};
+    }
+    case NodeKind::Sign:
+        return {-1, 1};
+    case NodeKind::Min:
+        return {std::min(op(0).lo, op(1).lo), std::min(op(0).hi, op(1).hi)};
+    case NodeKind::Max:
+        return {std::max(op(0).lo, op(1).lo), std::max(op(0).hi, op(1).hi)};
+    case NodeKind::Select:
+        return {std::min(op(1).lo, op(2).lo), std::max(op(1).hi, op(2).hi)};
+    case NodeKind::Dot:
+        return e->operand(0) == e->operand(1) ? Interval{0, kInf} : kAll;
+    default:
+        return kAll;
+    }
+}
+
+} // namespace aether::symbolic
