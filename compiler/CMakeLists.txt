@@ -3,9 +3,10 @@ set(AETHER_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(frontend)
 add_subdirectory(sema)
 add_subdirectory(symbolic)
+add_subdirectory(lower)
 add_subdirectory(codegen/llvm)
 
 add_library(aether_compiler INTERFACE)
-target_link_libraries(aether_compiler INTERFACE aether_frontend aether_sema aether_symbolic aether_codegen_llvm)
+target_link_libraries(aether_compiler INTERFACE aether_frontend aether_sema aether_symbolic aether_lower aether_codegen_llvm)
 
 add_subdirectory(driver)

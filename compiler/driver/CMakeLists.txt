@@ -3,6 +3,7 @@ aether_add_library(aether_driver
         driver.cpp
         internal_error.cpp
         module_search_path.cpp
+        terminal.cpp
         not_implemented.cpp
         check_command.cpp
         compile_command.cpp
@@ -11,6 +12,7 @@ aether_add_library(aether_driver
     DEPENDS
         aether_frontend
         aether_sema
+        aether_lower
         aether_codegen_llvm
         aether_version
         CLI11::CLI11)

@@ -1,14 +1,13 @@
 #include "driver/command.h"
 #include "driver/module_search_path.h"
+#include "driver/terminal.h"
 #include "frontend/ast_dump.h"
 #include "frontend/diagnostic_printer.h"
 #include "sema/check.h"
 #include "sema/module_loader.h"
 
 #include <CLI/CLI.hpp>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -27,11 +26,6 @@ struct CheckOptions {
     bool parseOnly = false;
 };
 
-// Colour only when stderr is a terminal and the user has not opted out (no-color.org).
-bool UseColor() {
-    return isatty(STDERR_FILENO) && std::getenv("NO_COLOR") == nullptr;
-}
-
 ExitCode RunCheck(const CheckOptions& opts, std::ostream& out, std::ostream& err) {
     frontend::SourceManager sources;
     frontend::DiagnosticEngine diags(uint32_t(opts.errorLimit));
@@ -48,7 +42,7 @@ ExitCode RunCheck(const CheckOptions& opts, std::ostream& out, std::ostream& err
     if (opts.diagnosticsFormat == "json") {
         frontend::PrintJson(diags.Diagnostics(), sources, err);
     } else {
-        frontend::PrintText(diags.Diagnostics(), sources, {UseColor()}, err);
+        frontend::PrintText(diags.Diagnostics(), sources, {UseColorOnStderr()}, err);
     }
     return diags.ErrorCount() > 0 ? ExitCode::UserError : ExitCode::Success;
 }

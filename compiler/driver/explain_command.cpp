@@ -1,8 +1,19 @@
 #include "driver/command.h"
+#include "driver/module_search_path.h"
+#include "driver/terminal.h"
+#include "frontend/diagnostic_printer.h"
+#include "frontend/json_writer.h"
+#include "lower/strategy_lowering.h"
+#include "sema/check.h"
+#include "sema/module_loader.h"
+#include "symbolic/pdf.h"
+#include "symbolic/printer.h"
+#include "symbolic/simplify.h"
 
 #include <CLI/CLI.hpp>
 
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -17,6 +28,205 @@ struct ExplainOptions {
     std::string format = "text";
 };
 
+const char* MeasureName(symbolic::Measure m) {
+    switch (m) {
+    case symbolic::Measure::Length:
+        return "length";
+    case symbolic::Measure::Area:
+        return "area";
+    case symbolic::Measure::Volume:
+        return "volume";
+    case symbolic::Measure::SolidAngle:
+        return "solid angle";
+    }
+    return "?";
+}
+
+// What explain shows, as text forms of the derived expressions.
+struct Explanation {
+    std::string strategy;
+    std::string location;
+    int uniforms = 0;
+    std::string sample;
+    std::string measure;
+    std::string densityAtSample;
+    std::string density; // in the point x
+    std::vector<std::string> inversePatterns;
+    std::vector<std::vector<std::string>> preimages; // u_j in x, per preimage
+    std::string pdf;                                 // guarded: 0 outside the image
+};
+
+Explanation Explain(const frontend::StrategyItem& s, const lower::LoweredStrategy& lowered,
+                    const symbolic::PdfForm& form, const std::string& location) {
+    using symbolic::ToString;
+    Explanation e{s.name.name,
+                  location,
+                  lowered.uniformCount,
+                  ToString(symbolic::Simplify(lowered.output)),
+                  MeasureName(form.density.measure),
+                  ToString(form.density.atSample),
+                  "",
+                  form.inverse.patterns,
+                  {},
+                  ToString(form.pdf)};
+    const bool plain = form.density.pointFactor->IsLiteral(symbolic::Rational(1));
+    e.density = plain ? ToString(form.density.factor)
+                      : ToString(form.density.factor) + " * " + ToString(form.density.pointFactor);
+    for (const symbolic::Preimage& p : form.inverse.preimages) {
+        std::vector<std::string> u;
+        for (symbolic::Expr uj : p.u) {
+            u.push_back(ToString(uj));
+        }
+        e.preimages.push_back(std::move(u));
+    }
+    return e;
+}
+
+void PrintText(const Explanation& e, std::ostream& out) {
+    out << "strategy " << e.strategy << " (" << e.location << ")\n";
+    out << "  uniforms   ";
+    for (int i = 0; i < e.uniforms; ++i) {
+        out << (i ? ", u" : "u") << i;
+    }
+    out << "\n  sample     " << e.sample << "\n";
+    out << "  measure    " << e.measure << "\n";
+    out << "  density    " << e.densityAtSample << "   (at the sample u)\n";
+    out << "  inverse    " << e.preimages.size() << " preimage"
+        << (e.preimages.size() == 1 ? "" : "s") << " of x";
+    if (!e.inversePatterns.empty()) {
+        out << "   (patterns:";
+        for (const std::string& p : e.inversePatterns) {
+            out << ' ' << p;
+        }
+        out << ')';
+    }
+    out << '\n';
+    for (const auto& preimage : e.preimages) {
+        for (size_t j = 0; j < preimage.size(); ++j) {
+            out << "             u" << j << " = " << preimage[j] << '\n';
+        }
+    }
+    // The guarded form (0 outside the image) is long; --format json has it.
+    out << "  pdf(x)     " << e.density << "   (where x has a preimage; 0 elsewhere)\n";
+}
+
+void PrintJson(const Explanation& e, std::ostream& out) {
+    using frontend::WriteJsonString;
+    out << "{\"strategy\": ";
+    WriteJsonString(e.strategy, out);
+    out << ", \"location\": ";
+    WriteJsonString(e.location, out);
+    out << ", \"uniforms\": " << e.uniforms << ", \"sample\": ";
+    WriteJsonString(e.sample, out);
+    out << ", \"measure\": ";
+    WriteJsonString(e.measure, out);
+    out << ", \"density_at_sample\": ";
+    WriteJsonString(e.densityAtSample, out);
+    out << ", \"density\": ";
+    WriteJsonString(e.density, out);
+    out << ", \"inverse\": {\"patterns\": [";
+    for (size_t i = 0; i < e.inversePatterns.size(); ++i) {
+        out << (i ? ", " : "");
+        WriteJsonString(e.inversePatterns[i], out);
+    }
+    out << "], \"preimages\": [";
+    for (size_t i = 0; i < e.preimages.size(); ++i) {
+        out << (i ? ", [" : "[");
+        for (size_t j = 0; j < e.preimages[i].size(); ++j) {
+            out << (j ? ", " : "");
+            WriteJsonString(e.preimages[i][j], out);
+        }
+        out << ']';
+    }
+    out << "]}, \"pdf\": ";
+    WriteJsonString(e.pdf, out);
+    out << "}\n";
+}
+
+// The name of the query point: x, unless a parameter of the strategy is called x.
+std::string PointName(const frontend::StrategyItem& s) {
+    std::string name = "x";
+    for (bool clash = true; clash;) {
+        clash = false;
+        for (const frontend::Parameter& p : s.signature.parameters) {
+            if (p.name.name == name) {
+                name += "_";
+                clash = true;
+            }
+        }
+    }
+    return name;
+}
+
+ExitCode RunExplain(const ExplainOptions& opts, std::ostream& out, std::ostream& err) {
+    if (opts.format == "latex") {
+        err << "aethc explain: LaTeX output is not available yet; use --format text or json\n";
+        return ExitCode::Usage;
+    }
+    frontend::SourceManager sources;
+    frontend::DiagnosticEngine diags;
+    auto finish = [&](ExitCode code) {
+        frontend::PrintText(diags.Diagnostics(), sources, {UseColorOnStderr()}, err);
+        return code;
+    };
+    const sema::LoadOptions load{ModuleSearchPath(opts.includeDirs), {}, true};
+    const sema::Program program = sema::LoadProgram({opts.file}, load, sources, diags);
+    sema::CheckProgram(program, diags);
+    if (diags.ErrorCount() > 0 || program.rootCount == 0) {
+        return finish(ExitCode::UserError);
+    }
+    const sema::LoadedModule& module = *program.modules[0];
+    const frontend::StrategyItem* strategy = nullptr;
+    std::string available;
+    for (const auto& item : module.ast.items) {
+        if (const auto* s = item->As<frontend::StrategyItem>()) {
+            available += (available.empty() ? "" : ", ") + s->name.name;
+            if (s->name.name == opts.strategy) {
+                strategy = s;
+            }
+        }
+    }
+    if (!strategy) {
+        diags.ReportGlobal(frontend::DiagnosticKind::NoSuchStrategy,
+                           "'" + opts.file + "' defines no strategy '" + opts.strategy + "'"
+                               + (available.empty() ? "" : " (its strategies: " + available + ")"));
+        return finish(ExitCode::UserError);
+    }
+
+    symbolic::Context ctx;
+    lower::SourceMap map;
+    auto lowered = lower::LowerStrategy(*strategy, module, ctx, map);
+    if (const auto* failure = std::get_if<lower::LoweringError>(&lowered)) {
+        diags.Report(frontend::DiagnosticKind::NotLowerable, failure->range, failure->message);
+        return finish(ExitCode::UserError);
+    }
+    const auto& strategyExpr = std::get<lower::LoweredStrategy>(lowered);
+    const symbolic::Expr point = ctx.Parameter(PointName(*strategy), strategyExpr.output->shape());
+    const auto form = symbolic::DerivePdf(strategyExpr.output, point);
+    if (!form) {
+        const symbolic::DerivationError& e = form.error();
+        const frontend::SourceRange at = e.tag ? map.Range(*e.tag) : strategy->name.range;
+        frontend::Diagnostic& d = diags.Report(
+            frontend::DiagnosticKind::CannotDerive, at,
+            "cannot derive the density of '" + strategy->name.name + "': " + e.message
+                + (e.subexpression ? " (in " + symbolic::ToString(e.subexpression) + ")" : ""));
+        d.notes.push_back({strategy->name.range,
+                           "an 'inverse (x: T) { ... }' block after the strategy's body can "
+                           "supply the inverse"});
+        return finish(ExitCode::UserError);
+    }
+    const frontend::SourceFile& file = *module.file;
+    const auto at = file.Position(strategy->range.begin.offset);
+    const Explanation e =
+        Explain(*strategy, strategyExpr, *form, file.Name() + ":" + std::to_string(at.line));
+    if (opts.format == "json") {
+        PrintJson(e, out);
+    } else {
+        PrintText(e, out);
+    }
+    return finish(ExitCode::Success); // warnings, if any, still go to stderr
+}
+
 } // namespace
 
 Subcommand AddExplainCommand(CLI::App& aethc) {
@@ -27,12 +237,14 @@ Subcommand AddExplainCommand(CLI::App& aethc) {
     cmd->add_option("--strategy", opts->strategy, "Name of the strategy to explain")
         ->required()
         ->type_name("NAME");
-    cmd->add_option("-I", opts->includeDirs, "Add DIR to the module search path")->type_name("DIR");
+    cmd->add_option("-I", opts->includeDirs,
+                    "Search DIR for imported modules (before the standard library)")
+        ->type_name("DIR");
     cmd->add_option("--format", opts->format, "Output as text, latex or json")
         ->check(CLI::IsMember({"text", "latex", "json"}))
         ->capture_default_str();
     return {cmd,
-            [opts](std::ostream&, std::ostream& err) { return NotImplemented("explain", err); }};
+            [opts](std::ostream& out, std::ostream& err) { return RunExplain(*opts, out, err); }};
 }
 
 } // namespace aether::driver

@@ -4,6 +4,7 @@ aether_add_library(aether_frontend
         ast_dump.cpp
         diagnostic_printer.cpp
         diagnostics.cpp
+        json_writer.cpp
         lexer.cpp
         parse_expressions.cpp
         parse_items.cpp

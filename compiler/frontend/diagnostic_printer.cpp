@@ -1,5 +1,7 @@
 #include "frontend/diagnostic_printer.h"
 
+#include "frontend/json_writer.h"
+
 #include <algorithm>
 #include <ostream>
 #include <string>
@@ -66,37 +68,6 @@ void PrintOne(const SourceManager& sources, bool hasLocation, SourceRange range,
     if (hasLocation) {
         PrintSnippet(sources.File(range.begin.file), range, style, out);
     }
-}
-
-void WriteJsonString(std::string_view s, std::ostream& out) {
-    static const char* kHex = "0123456789abcdef";
-    out << '"';
-    for (const char c : s) {
-        const auto u = static_cast<unsigned char>(c);
-        switch (c) {
-        case '"':
-            out << "\\\"";
-            break;
-        case '\\':
-            out << "\\\\";
-            break;
-        case '\n':
-            out << "\\n";
-            break;
-        case '\t':
-            out << "\\t";
-            break;
-        default:
-            if (u < 0x20 || u >= 0x80) {
-                // Messages quote user text, which may not be valid UTF-8: escape every
-                // non-ASCII byte as the Latin-1 code point of the same value.
-                out << "\\u00" << kHex[u >> 4] << kHex[u & 15];
-            } else {
-                out << c;
-            }
-        }
-    }
-    out << '"';
 }
 
 void WriteJsonLocation(const SourceManager& sources, bool hasLocation, SourceRange range,

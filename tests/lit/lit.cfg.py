@@ -22,6 +22,7 @@ config.environment["NO_COLOR"] = "1"
 
 tools = os.path.join(config.test_source_root, "tools")
 config.substitutions.append(("%aethc", os.path.join(config.aether_bin_dir, "aethc")))
+config.substitutions.append(("%{aether_source}", config.aether_source_dir))
 config.substitutions.append(("%python", '"%s"' % sys.executable))
 config.substitutions.append(
     ("%expect-exit", '"%s" "%s"' % (sys.executable, os.path.join(tools, "expect_exit.py"))))

@@ -1,0 +1,466 @@
+#include "lower/strategy_lowering.h"
+
+#include "frontend/ast_visitor.h"
+#include "lower/exact_literal.h"
+#include "symbolic/ops.h"
+
+#include <map>
+#include <optional>
+
+namespace aether::lower {
+
+using namespace frontend;
+using symbolic::Expr;
+using symbolic::Shape;
+
+namespace {
+
+// Thrown inside the lowering walk and caught at its entry: a lowering error ends the walk.
+struct Failure {
+    LoweringError error;
+};
+
+[[noreturn]] void Fail(SourceRange range, std::string message) {
+    throw Failure{{range, std::move(message)}};
+}
+
+// Inlining depth: strategies call strategies, but never recursively in a well-formed program;
+// the bound turns recursion into an error instead of a stack overflow.
+constexpr int kMaxInlineDepth = 64;
+
+class Lowering : public ExprVisitor<Lowering, Expr> {
+public:
+    Lowering(const sema::LoadedModule& module, symbolic::Context& ctx, SourceMap& sources)
+        : module_(module), ctx_(ctx), sources_(sources) {}
+
+    using ExprVisitor::Visit;
+
+    LoweredStrategy Run(const StrategyItem& s) {
+        LoweredStrategy result;
+        Scope scope;
+        for (const Parameter& p : s.signature.parameters) {
+            Expr e = ParameterExpr(p);
+            scope[p.name.name] = e;
+            result.parameters.push_back(e);
+        }
+        scopes_.push_back(std::move(scope));
+        result.output = LowerBody(*s.body, s.name.range);
+        scopes_.pop_back();
+        result.uniformCount = nextUniform_;
+        return result;
+    }
+
+    // ---- expressions
+    Expr VisitIntLiteral(const IntLiteralExpr& e) { return Tag(ctx_.Literal(e.value), e.range); }
+    Expr VisitFloatLiteral(const FloatLiteralExpr& e) {
+        const auto value = ExactDecimal(e.spelling);
+        if (!value) {
+            Fail(e.range, "the literal " + e.spelling + " has no exact 64-bit rational value");
+        }
+        return Tag(ctx_.Literal(*value), e.range);
+    }
+    Expr VisitStringLiteral(const StringLiteralExpr& e) {
+        Fail(e.range, "strings have no place in a strategy's value");
+    }
+    Expr VisitBoolLiteral(const BoolLiteralExpr& e) { return ctx_.Bool(e.value); }
+
+    Expr VisitName(const NameExpr& e) {
+        for (auto scope = scopes_.rbegin(); scope != scopes_.rend(); ++scope) {
+            if (auto it = scope->find(e.name); it != scope->end()) {
+                return it->second;
+            }
+        }
+        if (e.name == "pi") {
+            return ctx_.Pi();
+        }
+        if (const Item* item = FindItem(e.name)) {
+            if (const auto* c = item->As<ConstItem>()) {
+                return Visit(*c->value);
+            }
+        }
+        Fail(e.range, "'" + e.name + "' cannot be used as a value in a strategy's expression");
+    }
+
+    Expr VisitUnary(const UnaryExpr& e) {
+        Expr operand = Visit(*e.operand);
+        return Tag(e.op == UnaryOp::Negate ? symbolic::Neg(operand) : symbolic::Not(operand),
+                   e.range);
+    }
+
+    Expr VisitBinary(const BinaryExpr& e) {
+        Expr a = Visit(*e.lhs);
+        Expr b = Visit(*e.rhs);
+        const bool vectors = !a->shape().IsScalar() && !b->shape().IsScalar()
+                             && !a->shape().IsBool() && !b->shape().IsBool();
+        switch (e.op) {
+        case BinaryOp::Add:
+            return Tag(symbolic::Add(a, b), e.range);
+        case BinaryOp::Sub:
+            return Tag(symbolic::Sub(a, b), e.range);
+        case BinaryOp::Mul:
+            if (a->shape().IsMatrix() && b->shape().IsVector()) {
+                return Tag(symbolic::MatVec(a, b), e.range);
+            }
+            if (vectors) {
+                Fail(e.range, "componentwise products of vectors are not supported in strategies");
+            }
+            return Tag(symbolic::Mul(a, b), e.range);
+        case BinaryOp::Div:
+            if (!b->shape().IsScalar()) {
+                Fail(e.range, "division by a vector is not supported in strategies");
+            }
+            return Tag(symbolic::Div(a, b), e.range);
+        case BinaryOp::Rem:
+            Fail(e.range, "'%' has no derivative; it cannot be part of a strategy's value");
+        case BinaryOp::Lt:
+            return Tag(symbolic::Lt(a, b), e.range);
+        case BinaryOp::Le:
+            return Tag(symbolic::Le(a, b), e.range);
+        case BinaryOp::Gt:
+            return Tag(symbolic::Gt(a, b), e.range);
+        case BinaryOp::Ge:
+            return Tag(symbolic::Ge(a, b), e.range);
+        case BinaryOp::Eq:
+            return Tag(symbolic::Eq(a, b), e.range);
+        case BinaryOp::Ne:
+            return Tag(symbolic::Ne(a, b), e.range);
+        case BinaryOp::And:
+            return Tag(symbolic::And(a, b), e.range);
+        case BinaryOp::Or:
+            return Tag(symbolic::Or(a, b), e.range);
+        }
+        Fail(e.range, "unsupported operator");
+    }
+
+    Expr VisitConstant(const ConstantExpr& e) {
+        Fail(e.range, "locally constant external calls (ray casts) are not lowered to the "
+                      "symbolic engine yet");
+    }
+
+    Expr VisitCall(const CallExpr& e);
+
+    Expr VisitMember(const MemberExpr& e) {
+        Expr base = Visit(*e.base);
+        static const std::string kComponents = "xyzw";
+        const size_t i = kComponents.find(e.member.name);
+        if (base->shape().IsVector() && e.member.name.size() == 1 && i != std::string::npos
+            && int(i) < base->shape().rows) {
+            return Tag(Component(base, int(i)), e.range);
+        }
+        Fail(e.member.range, "the member '" + e.member.name + "' is not lowered in strategies");
+    }
+
+    Expr VisitIndex(const IndexExpr& e) {
+        Expr base = Visit(*e.base);
+        const auto* literal = e.index->As<IntLiteralExpr>();
+        if (!literal || base->shape().IsScalar() || literal->value < 0
+            || literal->value
+                   >= base->shape().cols * (base->shape().IsMatrix() ? 1 : base->shape().rows)) {
+            Fail(e.range, "a strategy indexes vectors and matrices by constants only");
+        }
+        return Tag(base->shape().IsVector() ? Component(base, int(literal->value))
+                                            : symbolic::Index(base, int(literal->value)),
+                   e.range);
+    }
+
+    Expr VisitTuple(const TupleExpr& e) {
+        Fail(e.range, "strategies with several outputs are not lowered to the symbolic engine yet");
+    }
+    Expr VisitArray(const ArrayExpr& e) {
+        Fail(e.range, "arrays (discrete choices) are not lowered to the symbolic engine yet");
+    }
+
+    Expr VisitIf(const IfExpr& e) {
+        Expr condition = Visit(*e.condition);
+        Expr a = LowerValueBlock(*e.thenBlock);
+        Expr b = LowerValueBlock(*e.elseBlock);
+        return Tag(symbolic::Select(condition, a, b), e.range);
+    }
+
+private:
+    using Scope = std::map<std::string, Expr>;
+
+    // Component i of a vector; of a vector written out, the component itself, so that the
+    // lowered map reads as the source does (u.x is u0, not vec2(u0, u1)[0]).
+    static Expr Component(Expr v, int i) {
+        if (v->Is(symbolic::NodeKind::MakeVector)) {
+            return v->operand(size_t(i));
+        }
+        return symbolic::Index(v, i);
+    }
+
+    Expr Tag(Expr e, SourceRange range) {
+        ctx_.SetSourceTag(e, sources_.Add(range));
+        return e;
+    }
+
+    static std::optional<Shape> ShapeOf(const TypeRef& type) {
+        const auto* named = type.As<NamedType>();
+        if (!named) {
+            return std::nullopt;
+        }
+        const std::string& n = named->name.name;
+        if (n == "float" || n == "int") {
+            return Shape::Scalar();
+        }
+        if (n == "bool") {
+            return Shape::Bool();
+        }
+        if (n == "vec2" || n == "vec3" || n == "vec4") {
+            return Shape::Vector(n[3] - '0');
+        }
+        if (n == "mat3" || n == "Frame") {
+            return Shape::Matrix(3);
+        }
+        return std::nullopt;
+    }
+
+    Expr ParameterExpr(const Parameter& p) {
+        const auto shape = ShapeOf(*p.type);
+        if (!shape) {
+            Fail(p.range, "parameters of this type are not lowered to the symbolic engine yet");
+        }
+        // A Frame is an orthonormal basis: the engine may use that (its inverse is its
+        // transpose).
+        const auto* named = p.type->As<NamedType>();
+        const bool orthonormal = named && named->name.name == "Frame";
+        return Tag(ctx_.Parameter(p.name.name, *shape, orthonormal), p.range);
+    }
+
+    const Item* FindItem(const std::string& name) const {
+        auto find = [&](const sema::LoadedModule& m) -> const Item* {
+            for (const ItemPtr& item : m.ast.items) {
+                if (item->name.name == name) {
+                    return item.get();
+                }
+            }
+            return nullptr;
+        };
+        if (const Item* own = find(module_)) {
+            return own;
+        }
+        for (size_t i = 0; i < module_.imports.size(); ++i) {
+            if (module_.imports[i] && !module_.ast.imports[i].alias) {
+                if (const Item* item = find(*module_.imports[i])) {
+                    return item;
+                }
+            }
+        }
+        return nullptr;
+    }
+
+    // A strategy or function body: lets, then the returned value (or the block's value).
+    Expr LowerBody(const Block& body, SourceRange owner) {
+        scopes_.emplace_back();
+        for (const StmtPtr& s : body.statements) {
+            if (const auto* let = s->As<LetStmt>()) {
+                if (!let->binding.name) {
+                    Fail(let->range,
+                         "taking tuples apart is not lowered to the symbolic engine yet");
+                }
+                scopes_.back()[let->binding.name->name] = Visit(*let->value);
+            } else if (const auto* ret = s->As<ReturnStmt>()) {
+                if (!ret->value) {
+                    Fail(ret->range, "a strategy returns its value");
+                }
+                Expr value = Visit(*ret->value);
+                scopes_.pop_back();
+                return value;
+            } else {
+                Fail(s->range, "only 'let' and 'return' are lowered in strategy bodies; write "
+                               "choices as if-expressions");
+            }
+        }
+        if (!body.tail) {
+            Fail(owner, "the body does not return a value");
+        }
+        Expr value = Visit(*body.tail);
+        scopes_.pop_back();
+        return value;
+    }
+
+    Expr LowerValueBlock(const Block& block) { return LowerBody(block, block.range); }
+
+    Expr Uniform() { return ctx_.Uniform(nextUniform_++); }
+
+    std::vector<Expr> Arguments(const CallExpr& e) {
+        std::vector<Expr> args;
+        for (const Argument& a : e.arguments) {
+            if (a.name) {
+                Fail(a.name->range, "named arguments are not lowered in strategies yet");
+            }
+            args.push_back(Visit(*a.value));
+        }
+        return args;
+    }
+
+    Expr CallBuiltin(const CallExpr& e, const std::string& name, const std::vector<Expr>& a);
+    Expr Inline(const CallExpr& e, const Item& item, const std::vector<Expr>& args);
+
+    const sema::LoadedModule& module_;
+    symbolic::Context& ctx_;
+    SourceMap& sources_;
+    std::vector<Scope> scopes_;
+    int nextUniform_ = 0;
+    int inlineDepth_ = 0;
+};
+
+Expr Lowering::VisitCall(const CallExpr& e) {
+    const auto* callee = e.callee->As<NameExpr>();
+    if (!callee) {
+        Fail(e.callee->range, "only calls of functions and strategies by name are lowered");
+    }
+    if (callee->name == "uniform" || callee->name == "uniform2" || callee->name == "uniform3") {
+        const int n = callee->name == "uniform" ? 1 : callee->name[7] - '0';
+        if (n == 1) {
+            return Tag(Uniform(), e.range);
+        }
+        std::vector<Expr> components;
+        for (int i = 0; i < n; ++i) {
+            components.push_back(Uniform());
+        }
+        return Tag(symbolic::MakeVector(std::move(components)), e.range);
+    }
+    if (callee->name == "choose") {
+        Fail(e.range, "discrete choices are not lowered to the symbolic engine yet");
+    }
+    const std::vector<Expr> args = Arguments(e);
+    if (const Item* item = FindItem(callee->name)) {
+        return Inline(e, *item, args);
+    }
+    return Tag(CallBuiltin(e, callee->name, args), e.range);
+}
+
+Expr Lowering::Inline(const CallExpr& e, const Item& item, const std::vector<Expr>& args) {
+    const Signature* signature = nullptr;
+    const Block* body = nullptr;
+    if (const auto* s = item.As<StrategyItem>()) {
+        signature = &s->signature;
+        body = s->body.get();
+    } else if (const auto* f = item.As<FunctionItem>()) {
+        signature = &f->signature;
+        body = f->body.get();
+    }
+    if (!body) {
+        Fail(e.range, "'" + item.name.name
+                          + "' has no body the compiler can see (an extern); "
+                            "it cannot be part of a strategy's value");
+    }
+    if (++inlineDepth_ > kMaxInlineDepth) {
+        Fail(e.range, "calls nested deeper than " + std::to_string(kMaxInlineDepth)
+                          + " (recursion?) cannot be inlined");
+    }
+    Scope scope;
+    for (size_t i = 0; i < signature->parameters.size(); ++i) {
+        const Parameter& p = signature->parameters[i];
+        if (i < args.size()) {
+            scope[p.name.name] = args[i];
+        } else if (p.defaultValue) {
+            scope[p.name.name] = Visit(*p.defaultValue);
+        } else {
+            Fail(e.range, "missing argument '" + p.name.name + "'");
+        }
+    }
+    // The callee sees its parameters only, not the caller's locals.
+    std::vector<Scope> saved = std::move(scopes_);
+    scopes_.clear();
+    scopes_.push_back(std::move(scope));
+    Expr value = LowerBody(*body, item.name.range);
+    scopes_ = std::move(saved);
+    --inlineDepth_;
+    return value;
+}
+
+Expr Lowering::CallBuiltin(const CallExpr& e, const std::string& name, const std::vector<Expr>& a) {
+    namespace s = symbolic;
+    auto need = [&](size_t n) {
+        if (a.size() != n) {
+            Fail(e.range, "'" + name + "' takes " + std::to_string(n) + " arguments");
+        }
+    };
+    using Unary = Expr (*)(Expr);
+    static const std::map<std::string, Unary> kUnary = {{"sqrt", s::Sqrt},
+                                                        {"exp", s::Exp},
+                                                        {"log", s::Log},
+                                                        {"sin", s::Sin},
+                                                        {"cos", s::Cos},
+                                                        {"tan", s::Tan},
+                                                        {"asin", s::Asin},
+                                                        {"acos", s::Acos},
+                                                        {"atan", s::Atan},
+                                                        {"abs", s::Abs},
+                                                        {"sign", s::Sign},
+                                                        {"length", s::Length},
+                                                        {"normalize", s::Normalize},
+                                                        {"transpose", s::Transpose}};
+    if (auto it = kUnary.find(name); it != kUnary.end()) {
+        need(1);
+        return it->second(a[0]);
+    }
+    using Binary = Expr (*)(Expr, Expr);
+    static const std::map<std::string, Binary> kBinary = {{"atan2", s::Atan2},
+                                                          {"min", s::Min},
+                                                          {"max", s::Max},
+                                                          {"dot", s::Dot},
+                                                          {"cross", s::Cross}};
+    if (auto it = kBinary.find(name); it != kBinary.end()) {
+        need(2);
+        return it->second(a[0], a[1]);
+    }
+    if (name == "pow") {
+        need(2);
+        return s::Pow(a[0], a[1]);
+    }
+    if (name == "clamp") {
+        need(3);
+        return s::Clamp(a[0], a[1], a[2]);
+    }
+    if (name == "select") {
+        need(3);
+        return s::Select(a[0], a[1], a[2]);
+    }
+    if (name == "float") {
+        need(1);
+        return a[0];
+    }
+    if (name == "vec2" || name == "vec3" || name == "vec4") {
+        const int width = name[3] - '0';
+        std::vector<Expr> components;
+        for (Expr x : a) {
+            if (x->shape().IsVector()) {
+                for (int i = 0; i < x->shape().rows; ++i) {
+                    components.push_back(Component(x, i));
+                }
+            } else {
+                components.push_back(x);
+            }
+        }
+        if (components.size() == 1) {
+            components.assign(size_t(width), components[0]);
+        }
+        if (int(components.size()) != width) {
+            Fail(e.range, "'" + name + "' needs " + std::to_string(width) + " components");
+        }
+        return s::MakeVector(std::move(components));
+    }
+    if (name == "mat3") {
+        need(3);
+        return s::MakeMatrix({a[0], a[1], a[2]});
+    }
+    Fail(e.range, "'" + name + "' is not lowered to the symbolic engine");
+}
+
+} // namespace
+
+std::variant<LoweredStrategy, LoweringError> LowerStrategy(const StrategyItem& strategy,
+                                                           const sema::LoadedModule& module,
+                                                           symbolic::Context& context,
+                                                           SourceMap& sources) {
+    try {
+        return Lowering(module, context, sources).Run(strategy);
+    } catch (const Failure& f) {
+        return f.error;
+    }
+}
+
+} // namespace aether::lower
