@@ -3,16 +3,20 @@
 #include "driver/terminal.h"
 #include "frontend/diagnostic_printer.h"
 #include "frontend/json_writer.h"
+#include "lower/derivation.h"
 #include "lower/strategy_lowering.h"
 #include "sema/check.h"
 #include "sema/module_loader.h"
 #include "symbolic/pdf.h"
 #include "symbolic/printer.h"
 #include "symbolic/simplify.h"
+#include "symbolic/substitute.h"
 
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -69,9 +73,20 @@ Explanation Explain(const frontend::StrategyItem& s, const lower::LoweredStrateg
                   form.inverse.patterns,
                   {},
                   ToString(form.pdf)};
+    // The density in the point: where the engine could not rewrite the Jacobian factor in x
+    // alone, the (first) preimage is substituted for the uniforms.
+    symbolic::Expr factor = form.density.factor;
+    if (factor->uniformMask() != 0 && !form.inverse.preimages.empty()) {
+        symbolic::Replacements atPreimage;
+        const symbolic::Preimage& p = form.inverse.preimages.front();
+        for (size_t j = 0; j < p.u.size(); ++j) {
+            atPreimage.emplace(factor->context().Uniform(int(j)), p.u[j]);
+        }
+        factor = symbolic::Simplify(symbolic::Substitute(factor, atPreimage));
+    }
     const bool plain = form.density.pointFactor->IsLiteral(symbolic::Rational(1));
-    e.density = plain ? ToString(form.density.factor)
-                      : ToString(form.density.factor) + " * " + ToString(form.density.pointFactor);
+    e.density =
+        plain ? ToString(factor) : ToString(factor) + " * " + ToString(form.density.pointFactor);
     for (const symbolic::Preimage& p : form.inverse.preimages) {
         std::vector<std::string> u;
         for (symbolic::Expr uj : p.u) {
@@ -143,6 +158,16 @@ void PrintJson(const Explanation& e, std::ostream& out) {
     out << "}\n";
 }
 
+std::string Tuple(const std::vector<double>& values) {
+    std::string s = "(";
+    for (size_t i = 0; i < values.size(); ++i) {
+        char buffer[32];
+        std::snprintf(buffer, sizeof buffer, "%.6g", values[i]);
+        s += (i ? ", " : "") + std::string(buffer);
+    }
+    return s + ")";
+}
+
 // The name of the query point: x, unless a parameter of the strategy is called x.
 std::string PointName(const frontend::StrategyItem& s) {
     std::string name = "x";
@@ -202,7 +227,26 @@ ExitCode RunExplain(const ExplainOptions& opts, std::ostream& out, std::ostream&
     }
     const auto& strategyExpr = std::get<lower::LoweredStrategy>(lowered);
     const symbolic::Expr point = ctx.Parameter(PointName(*strategy), strategyExpr.output->shape());
-    const auto form = symbolic::DerivePdf(strategyExpr.output, point);
+    std::optional<symbolic::Result<symbolic::PdfForm>> derived;
+    if (strategy->inverseBody) {
+        auto inverse =
+            lower::LowerInverse(*strategy, module, point, strategyExpr.uniformCount, ctx, map);
+        if (const auto* failure = std::get_if<lower::LoweringError>(&inverse)) {
+            diags.Report(frontend::DiagnosticKind::NotLowerable, failure->range, failure->message);
+            return finish(ExitCode::UserError);
+        }
+        const auto& u = std::get<std::vector<symbolic::Expr>>(inverse);
+        if (const auto bad = lower::VerifyInverse(strategyExpr, point, u)) {
+            diags.Report(frontend::DiagnosticKind::InverseMismatch, strategy->inverseBody->range,
+                         "the inverse does not undo the strategy: at u = " + Tuple(bad->u)
+                             + " it gives " + Tuple(bad->back));
+            return finish(ExitCode::UserError);
+        }
+        derived.emplace(lower::PdfWithInverse(strategyExpr.output, point, u));
+    } else {
+        derived.emplace(symbolic::DerivePdf(strategyExpr.output, point));
+    }
+    const auto& form = *derived;
     if (!form) {
         const symbolic::DerivationError& e = form.error();
         const frontend::SourceRange at = e.tag ? map.Range(*e.tag) : strategy->name.range;

@@ -1,5 +1,6 @@
 aether_add_library(aether_lower
     SOURCES
+        derivation.cpp
         exact_literal.cpp
         strategy_lowering.cpp
     DEPENDS aether_sema aether_symbolic)

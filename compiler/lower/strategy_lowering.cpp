@@ -50,6 +50,31 @@ public:
         return result;
     }
 
+    std::vector<Expr> RunInverse(const StrategyItem& s, Expr point, int uniformCount) {
+        Scope scope;
+        for (const Parameter& p : s.signature.parameters) {
+            scope[p.name.name] = ParameterExpr(p);
+        }
+        scope[s.inverseParameter->name.name] = point;
+        scopes_.push_back(std::move(scope));
+        Expr value = LowerBody(*s.inverseBody, s.inverseParameter->range);
+        scopes_.pop_back();
+        const int count = value->shape().IsVector() ? value->shape().rows : 1;
+        if (!value->shape().IsScalar() && !value->shape().IsVector()) {
+            Fail(s.inverseBody->range, "an inverse returns its uniforms: a float or a vector");
+        }
+        if (count != uniformCount) {
+            Fail(s.inverseBody->range, "the inverse returns " + std::to_string(count) + " uniform"
+                                           + (count == 1 ? "" : "s") + ", but the strategy draws "
+                                           + std::to_string(uniformCount));
+        }
+        std::vector<Expr> u;
+        for (int j = 0; j < count; ++j) {
+            u.push_back(count == 1 ? value : Component(value, j));
+        }
+        return u;
+    }
+
     // ---- expressions
     Expr VisitIntLiteral(const IntLiteralExpr& e) { return Tag(ctx_.Literal(e.value), e.range); }
     Expr VisitFloatLiteral(const FloatLiteralExpr& e) {
@@ -458,6 +483,16 @@ std::variant<LoweredStrategy, LoweringError> LowerStrategy(const StrategyItem& s
                                                            SourceMap& sources) {
     try {
         return Lowering(module, context, sources).Run(strategy);
+    } catch (const Failure& f) {
+        return f.error;
+    }
+}
+
+std::variant<std::vector<Expr>, LoweringError>
+LowerInverse(const StrategyItem& strategy, const sema::LoadedModule& module, Expr point,
+             int uniformCount, symbolic::Context& context, SourceMap& sources) {
+    try {
+        return Lowering(module, context, sources).RunInverse(strategy, point, uniformCount);
     } catch (const Failure& f) {
         return f.error;
     }

@@ -46,4 +46,11 @@ std::variant<LoweredStrategy, LoweringError> LowerStrategy(const frontend::Strat
                                                            symbolic::Context& context,
                                                            SourceMap& sources);
 
+// The strategy's user-supplied inverse (`inverse (x: T) { ... }`, which it must have): the
+// uniforms u0, u1, ... as expressions in `point`, which stands for the inverse's parameter.
+std::variant<std::vector<symbolic::Expr>, LoweringError>
+LowerInverse(const frontend::StrategyItem& strategy, const sema::LoadedModule& module,
+             symbolic::Expr point, int uniformCount, symbolic::Context& context,
+             SourceMap& sources);
+
 } // namespace aether::lower
