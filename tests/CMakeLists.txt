@@ -25,3 +25,6 @@ add_test(NAME docs.diagnostic_codes
 file(GLOB_RECURSE aether_stdlib_modules CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/stdlib/*.aeth)
 add_test(NAME stdlib.check COMMAND aethc check ${aether_stdlib_modules})
 set_tests_properties(stdlib.check PROPERTIES FAIL_REGULAR_EXPRESSION "warning:")
+add_subdirectory(bsdf)
+add_subdirectory(endpoints)
+add_subdirectory(symbolic)

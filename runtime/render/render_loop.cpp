@@ -1,0 +1,137 @@
+#include "render/render_loop.h"
+
+#include <tbb/blocked_range2d.h>
+#include <tbb/combinable.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <ostream>
+#include <string>
+
+namespace aether::rt {
+
+namespace {
+
+Sampler MakeSampler(const RenderOptions& options) {
+    if (options.sampler == SamplerType::Independent) {
+        return Sampler(IndependentSampler(options.seed));
+    }
+    return Sampler(SobolSampler(options.seed));
+}
+
+// Redrawn only when the shown percentage changes, under a lock: tiles finish concurrently.
+class ProgressBar {
+public:
+    ProgressBar(std::ostream& out, bool enabled, long long total)
+        : out_(out), enabled_(enabled), total_(total) {}
+
+    void Advance() {
+        const long long done = ++done_;
+        if (!enabled_) {
+            return;
+        }
+        const int percent = static_cast<int>(100 * done / total_);
+        std::lock_guard lock(mutex_);
+        if (percent == shown_) {
+            return;
+        }
+        shown_ = percent;
+        constexpr int kWidth = 40;
+        const int filled = percent * kWidth / 100;
+        out_ << "\r[" << std::string(filled, '=') << std::string(kWidth - filled, ' ') << "] "
+             << percent << "%" << (done == total_ ? "\n" : "") << std::flush;
+    }
+
+private:
+    std::ostream& out_;
+    bool enabled_;
+    long long total_;
+    std::atomic<long long> done_{0};
+    std::mutex mutex_;
+    int shown_ = -1;
+};
+
+} // namespace
+
+bool RenderOptions::ProgressDefault() {
+    return isatty(fileno(stderr)) != 0;
+}
+
+Image Render(const RenderOptions& options, const RadianceFunction& radiance, std::ostream& log,
+             RenderStats* stats) {
+    const int w = options.width, h = options.height, tile = options.tileSize;
+    Image image{w, h, 3, std::vector<float>(static_cast<std::size_t>(w) * h * 3)};
+    const int tilesX = (w + tile - 1) / tile, tilesY = (h + tile - 1) / tile;
+    ProgressBar progress(log, options.progress, static_cast<long long>(tilesX) * tilesY);
+    tbb::combinable<EstimatorStats> perThread;
+
+    const int threads =
+        options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+    // The arena alone cannot exceed the process's default worker limit (cores - 1); the
+    // control raises it while this render runs, so a requested thread count is honoured.
+    const tbb::global_control workers(tbb::global_control::max_allowed_parallelism,
+                                      static_cast<std::size_t>(threads));
+    tbb::task_arena arena(threads);
+    const auto start = std::chrono::steady_clock::now();
+    arena.execute([&] {
+        tbb::parallel_for(
+            tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1),
+            [&](const tbb::blocked_range2d<int>& range) {
+                Sampler sampler = MakeSampler(options);
+                EstimatorStats& counts = perThread.local();
+                for (int ty = range.rows().begin(); ty != range.rows().end(); ++ty) {
+                    for (int tx = range.cols().begin(); tx != range.cols().end(); ++tx) {
+                        for (int y = ty * tile; y < Min(h, (ty + 1) * tile); ++y) {
+                            for (int x = tx * tile; x < Min(w, (tx + 1) * tile); ++x) {
+                                Rgb sum(0);
+                                for (int s = 0; s < options.samplesPerPixel; ++s) {
+                                    sampler.StartPixelSample(x, y, static_cast<uint32_t>(s));
+                                    const Vec2f jitter = sampler.Get2D();
+                                    const Vec2f pFilm{static_cast<float>(x) + jitter.x,
+                                                      static_cast<float>(y) + jitter.y};
+                                    // The radiance function returns an estimate already;
+                                    // Estimate with p = 1 only drops non-finite ones.
+                                    sum += Estimate(radiance(pFilm, sampler), 1, counts);
+                                }
+                                float* p = &image.pixels[(static_cast<std::size_t>(y) * w + x) * 3];
+                                const Rgb mean = sum / static_cast<float>(options.samplesPerPixel);
+                                p[0] = mean.r;
+                                p[1] = mean.g;
+                                p[2] = mean.b;
+                            }
+                        }
+                        progress.Advance();
+                    }
+                }
+            },
+            tbb::simple_partitioner());
+    });
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    RenderStats result;
+    result.seconds = seconds;
+    result.threads = threads;
+    perThread.combine_each([&](const EstimatorStats& s) { result.estimator += s; });
+    result.samples = result.estimator.samples;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "rendered %dx%d, %d spp, %d threads in %.3f s (%.2f M samples/s, %llu "
+                  "non-finite dropped)\n",
+                  w, h, options.samplesPerPixel, threads, seconds,
+                  seconds > 0 ? static_cast<double>(result.samples) / seconds * 1e-6 : 0.0,
+                  static_cast<unsigned long long>(result.estimator.nonFinite));
+    log << line;
+    if (stats) {
+        *stats = result;
+    }
+    return image;
+}
+
+} // namespace aether::rt

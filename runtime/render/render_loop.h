@@ -1,0 +1,49 @@
+// The parallel render loop: the image split into square tiles rendered by oneTBB, every pixel
+// sample drawn from a Sampler addressed by (pixel, sample index), so the image is bit for bit
+// the same with 1 or 16 threads. Each pixel is the mean of its samples (a box filter confined
+// to the pixel: filters reaching into neighbours would make the sum order thread-dependent).
+#pragma once
+
+#include "estimator/estimator.h"
+#include "film/image_io.h"
+#include "math/rgb.h"
+#include "math/vector.h"
+#include "sampler/sampler.h"
+
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+
+namespace aether::rt {
+
+enum class SamplerType { Independent, Sobol };
+
+struct RenderOptions {
+    int width = 0, height = 0;
+    int samplesPerPixel = 1;
+    int threads = 0; // 0: all hardware threads
+    int tileSize = 16;
+    SamplerType sampler = SamplerType::Sobol;
+    uint64_t seed = 0;
+    // A progress bar on the log stream; RenderOptions::ProgressDefault() draws it only when
+    // stderr is a terminal, so logs and CI output stay clean.
+    bool progress = false;
+    static bool ProgressDefault();
+};
+
+struct RenderStats {
+    double seconds = 0;
+    uint64_t samples = 0;
+    int threads = 0;
+    EstimatorStats estimator; // samples dropped as non-finite
+};
+
+// Radiance arriving through film position pFilm (pixels, origin top-left), drawing further
+// uniforms from the sampler. Called concurrently; it must not allocate.
+using RadianceFunction = std::function<Rgb(Vec2f pFilm, Sampler& sampler)>;
+
+// Renders the image (RGB, row by row from the top) and writes the one-line summary to `log`.
+Image Render(const RenderOptions& options, const RadianceFunction& radiance, std::ostream& log,
+             RenderStats* stats = nullptr);
+
+} // namespace aether::rt

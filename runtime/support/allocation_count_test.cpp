@@ -1,0 +1,40 @@
+#include "support/allocation_count.h"
+
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+namespace {
+
+std::atomic<long long> allocations{0};
+
+} // namespace
+
+// The replaceable global allocation functions ([new.delete.single]); the array forms and the
+// nothrow forms forward to these by default.
+void* operator new(std::size_t size) {
+    ++allocations;
+    if (void* p = std::malloc(size == 0 ? 1 : size)) {
+        return p;
+    }
+    throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+    std::free(p);
+}
+
+long long aether::rt::AllocationCount() {
+    return allocations.load();
+}
+
+TEST_CASE("the allocation counter sees heap allocations", "[support]") {
+    const long long before = aether::rt::AllocationCount();
+    std::vector<int> v(100);
+    CHECK(aether::rt::AllocationCount() > before);
+}
