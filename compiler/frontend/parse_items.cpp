@@ -217,18 +217,21 @@ std::unique_ptr<StructItem> Parser::ParseStruct(SourceLoc begin) {
     return item;
 }
 
-std::unique_ptr<FunctionItem> Parser::ParseFunction(SourceLoc begin) {
-    Advance(); // 'fn'
-    auto item = std::make_unique<FunctionItem>(SourceRange{});
-    auto name = ExpectIdentifier("after 'fn'");
+// fn, strategy and mutation share their shape: keyword, name, signature, body.
+template <typename ItemT>
+std::unique_ptr<ItemT> Parser::ParseCallable(SourceLoc begin, std::string_view owner,
+                                             bool resultRequired) {
+    const std::string keyword(Advance().text);
+    auto item = std::make_unique<ItemT>(SourceRange{});
+    auto name = ExpectIdentifier("after '" + keyword + "'");
     if (!name) {
         return nullptr;
     }
     item->name = *name;
-    if (!ParseSignature(item->signature, "the function", /*resultRequired=*/false)) {
+    if (!ParseSignature(item->signature, owner, resultRequired)) {
         return nullptr;
     }
-    item->body = ParseBlock("the function");
+    item->body = ParseBlock(owner);
     if (!item->body) {
         return nullptr;
     }
@@ -236,37 +239,32 @@ std::unique_ptr<FunctionItem> Parser::ParseFunction(SourceLoc begin) {
     return item;
 }
 
+std::unique_ptr<FunctionItem> Parser::ParseFunction(SourceLoc begin) {
+    return ParseCallable<FunctionItem>(begin, "the function", /*resultRequired=*/false);
+}
+
 std::unique_ptr<StrategyItem> Parser::ParseStrategy(SourceLoc begin) {
-    Advance(); // 'strategy'
-    auto item = std::make_unique<StrategyItem>(SourceRange{});
-    auto name = ExpectIdentifier("after 'strategy'");
-    if (!name) {
+    auto item = ParseCallable<StrategyItem>(begin, "the strategy", /*resultRequired=*/true);
+    if (!item || !Accept(TokenKind::KwInverse)) {
+        return item;
+    }
+    if (!Expect(TokenKind::LParen, "after 'inverse'")) {
         return nullptr;
     }
-    item->name = *name;
-    if (!ParseSignature(item->signature, "the strategy", /*resultRequired=*/true)) {
+    item->inverseParameter = ParseParameter();
+    if (!item->inverseParameter || !Expect(TokenKind::RParen, "after the inverse's parameter")) {
         return nullptr;
     }
-    item->body = ParseBlock("the strategy");
-    if (!item->body) {
+    item->inverseBody = ParseBlock("the inverse");
+    if (!item->inverseBody) {
         return nullptr;
-    }
-    if (Accept(TokenKind::KwInverse)) {
-        if (!Expect(TokenKind::LParen, "after 'inverse'")) {
-            return nullptr;
-        }
-        item->inverseParameter = ParseParameter();
-        if (!item->inverseParameter
-            || !Expect(TokenKind::RParen, "after the inverse's parameter")) {
-            return nullptr;
-        }
-        item->inverseBody = ParseBlock("the inverse");
-        if (!item->inverseBody) {
-            return nullptr;
-        }
     }
     item->range = From(begin);
     return item;
+}
+
+std::unique_ptr<MutationItem> Parser::ParseMutation(SourceLoc begin) {
+    return ParseCallable<MutationItem>(begin, "the mutation", /*resultRequired=*/true);
 }
 
 std::unique_ptr<IntegratorItem> Parser::ParseIntegrator(SourceLoc begin) {
@@ -297,25 +295,6 @@ std::unique_ptr<IntegratorItem> Parser::ParseIntegrator(SourceLoc begin) {
         item->functions.push_back(std::move(function));
     }
     if (!Expect(TokenKind::RBrace, "to end the integrator's body")) {
-        return nullptr;
-    }
-    item->range = From(begin);
-    return item;
-}
-
-std::unique_ptr<MutationItem> Parser::ParseMutation(SourceLoc begin) {
-    Advance(); // 'mutation'
-    auto item = std::make_unique<MutationItem>(SourceRange{});
-    auto name = ExpectIdentifier("after 'mutation'");
-    if (!name) {
-        return nullptr;
-    }
-    item->name = *name;
-    if (!ParseSignature(item->signature, "the mutation", /*resultRequired=*/true)) {
-        return nullptr;
-    }
-    item->body = ParseBlock("the mutation");
-    if (!item->body) {
         return nullptr;
     }
     item->range = From(begin);

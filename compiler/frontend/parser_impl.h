@@ -63,6 +63,9 @@ private:
     std::optional<Attribute> ParseAttribute();
     std::unique_ptr<ConstItem> ParseConst(SourceLoc begin);
     std::unique_ptr<StructItem> ParseStruct(SourceLoc begin);
+    template <typename ItemT>
+    std::unique_ptr<ItemT> ParseCallable(SourceLoc begin, std::string_view owner,
+                                         bool resultRequired);
     std::unique_ptr<FunctionItem> ParseFunction(SourceLoc begin);
     std::unique_ptr<StrategyItem> ParseStrategy(SourceLoc begin);
     std::unique_ptr<IntegratorItem> ParseIntegrator(SourceLoc begin);
