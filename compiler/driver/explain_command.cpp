@@ -7,6 +7,7 @@
 #include "lower/strategy_lowering.h"
 #include "sema/check.h"
 #include "sema/module_loader.h"
+#include "symbolic/latex_printer.h"
 #include "symbolic/pdf.h"
 #include "symbolic/printer.h"
 #include "symbolic/simplify.h"
@@ -60,9 +61,13 @@ struct Explanation {
     std::string pdf;                                 // guarded: 0 outside the image
 };
 
+// The derived expressions in one notation: `print` is symbolic::ToString or ToLatex, and
+// `times` how a product of two printed factors is written.
+using Notation = std::string (*)(symbolic::Expr);
+
 Explanation Explain(const frontend::StrategyItem& s, const lower::LoweredStrategy& lowered,
-                    const symbolic::PdfForm& form, const std::string& location) {
-    using symbolic::ToString;
+                    const symbolic::PdfForm& form, const std::string& location, Notation ToString,
+                    const char* times) {
     Explanation e{s.name.name,
                   location,
                   lowered.uniformCount,
@@ -86,7 +91,7 @@ Explanation Explain(const frontend::StrategyItem& s, const lower::LoweredStrateg
     }
     const bool plain = form.density.pointFactor->IsLiteral(symbolic::Rational(1));
     e.density =
-        plain ? ToString(factor) : ToString(factor) + " * " + ToString(form.density.pointFactor);
+        plain ? ToString(factor) : ToString(factor) + times + ToString(form.density.pointFactor);
     for (const symbolic::Preimage& p : form.inverse.preimages) {
         std::vector<std::string> u;
         for (symbolic::Expr uj : p.u) {
@@ -123,6 +128,23 @@ void PrintText(const Explanation& e, std::ostream& out) {
     }
     // The guarded form (0 outside the image) is long; --format json has it.
     out << "  pdf(x)     " << e.density << "   (where x has a preimage; 0 elsewhere)\n";
+}
+
+// A LaTeX fragment (an align* environment) with the derivation, for papers and notes.
+void PrintLatex(const Explanation& e, std::ostream& out) {
+    out << "% aethc explain: strategy " << e.strategy << " (" << e.location << "), " << e.measure
+        << " measure\n\\begin{align*}\n";
+    out << "  \\text{sample} &= " << e.sample << " \\\\\n";
+    out << "  p(u) &= " << e.densityAtSample << " \\\\\n";
+    for (size_t i = 0; i < e.preimages.size(); ++i) {
+        for (size_t j = 0; j < e.preimages[i].size(); ++j) {
+            out << "  u_{" << j << "} &= " << e.preimages[i][j] << " \\\\";
+            out << (j + 1 == e.preimages[i].size() && e.preimages.size() > 1
+                        ? "  % preimage " + std::to_string(i + 1) + "\n"
+                        : "\n");
+        }
+    }
+    out << "  p(x) &= " << e.density << "\n\\end{align*}\n";
 }
 
 void PrintJson(const Explanation& e, std::ostream& out) {
@@ -184,10 +206,6 @@ std::string PointName(const frontend::StrategyItem& s) {
 }
 
 ExitCode RunExplain(const ExplainOptions& opts, std::ostream& out, std::ostream& err) {
-    if (opts.format == "latex") {
-        err << "aethc explain: LaTeX output is not available yet; use --format text or json\n";
-        return ExitCode::Usage;
-    }
     frontend::SourceManager sources;
     frontend::DiagnosticEngine diags;
     auto finish = [&](ExitCode code) {
@@ -261,12 +279,14 @@ ExitCode RunExplain(const ExplainOptions& opts, std::ostream& out, std::ostream&
     }
     const frontend::SourceFile& file = *module.file;
     const auto at = file.Position(strategy->range.begin.offset);
-    const Explanation e =
-        Explain(*strategy, strategyExpr, *form, file.Name() + ":" + std::to_string(at.line));
-    if (opts.format == "json") {
-        PrintJson(e, out);
+    const std::string location = file.Name() + ":" + std::to_string(at.line);
+    if (opts.format == "latex") {
+        PrintLatex(Explain(*strategy, strategyExpr, *form, location, symbolic::ToLatex, " \\cdot "),
+                   out);
     } else {
-        PrintText(e, out);
+        const Explanation e =
+            Explain(*strategy, strategyExpr, *form, location, symbolic::ToString, " * ");
+        opts.format == "json" ? PrintJson(e, out) : PrintText(e, out);
     }
     return finish(ExitCode::Success); // warnings, if any, still go to stderr
 }
