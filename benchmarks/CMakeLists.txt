@@ -11,3 +11,4 @@ aether_add_benchmark(bench_check SOURCES check_bench.cpp DEPENDS aether_sema)
 aether_add_benchmark(bench_embree_throughput SOURCES embree_throughput_bench.cpp DEPENDS aether_rt)
 target_compile_definitions(bench_embree_throughput PRIVATE
     AETHER_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+aether_add_benchmark(bench_symbolic SOURCES symbolic_bench.cpp DEPENDS aether_symbolic_catalog)

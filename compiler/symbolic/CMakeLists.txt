@@ -33,6 +33,8 @@ aether_add_library(aether_symbolic
         invert.cpp
         pdf.cpp)
 
+add_subdirectory(catalog)
+
 aether_add_unit_tests(aether_symbolic_tests
     SOURCES
         rational_test.cpp
@@ -45,4 +47,6 @@ aether_add_unit_tests(aether_symbolic_tests
         invert_test.cpp
         rational_function_test.cpp
         analysis_test.cpp
-    DEPENDS aether_symbolic)
+        catalog/strategies_test.cpp
+        latex_printer_test.cpp
+    DEPENDS aether_symbolic aether_symbolic_catalog)

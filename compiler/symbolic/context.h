@@ -45,10 +45,19 @@ public:
 
     std::size_t NodeCount() const { return nodes_.size(); }
 
+    // Simplify's fixed points by node. A node's simplified form depends on the node alone, so
+    // it is kept for the Context's lifetime: the density pipeline simplifies the same shared
+    // subexpressions (partials, minors, guards) many times over.
+    std::unordered_map<const Node*, Expr>& SimplifiedForms() { return simplified_; }
+    // SimplifyFully's choices by node, for the same reason (Together is the costlier half).
+    std::unordered_map<const Node*, Expr>& FullySimplifiedForms() { return fullySimplified_; }
+
 private:
     std::deque<Node> nodes_;
     std::unordered_multimap<std::uint64_t, const Node*> byHash_;
     std::unordered_map<const Node*, SourceTag> tags_;
+    std::unordered_map<const Node*, Expr> simplified_;
+    std::unordered_map<const Node*, Expr> fullySimplified_;
 };
 
 } // namespace aether::symbolic

@@ -71,6 +71,46 @@ Expr Reexpress(Expr density, Expr output, Expr point) {
     return SimplifyFully(Substitute(density, r));
 }
 
+// (r cos phi, r sin phi, z) with r^2 + z^2 = 1: a direction in spherical coordinates.
+struct SphericalDirection {
+    Expr z;
+    Expr phi;
+};
+
+// The factor of `term` (a product) that is f(phi), and the product of the others.
+std::optional<std::pair<Expr, Expr>> SplitTrig(Expr term, NodeKind f) {
+    if (!term->Is(NodeKind::Mul)) {
+        return std::nullopt;
+    }
+    std::vector<Expr> rest;
+    std::optional<Expr> angle;
+    for (Expr factor : term->operands()) {
+        if (!angle && factor->Is(f)) {
+            angle = factor->operand(0);
+        } else {
+            rest.push_back(factor);
+        }
+    }
+    if (!angle || rest.empty()) {
+        return std::nullopt;
+    }
+    return std::pair{*angle, Mul(std::move(rest))};
+}
+
+std::optional<SphericalDirection> MatchSpherical(Expr out) {
+    if (!out->Is(NodeKind::MakeVector) || out->arity() != 3) {
+        return std::nullopt;
+    }
+    auto x = SplitTrig(out->operand(0), NodeKind::Cos);
+    auto y = SplitTrig(out->operand(1), NodeKind::Sin);
+    Expr z = out->operand(2);
+    if (!x || !y || x->first != y->first || x->second != y->second
+        || !Simplify(x->second * x->second + z * z)->IsLiteral(Rational(1))) {
+        return std::nullopt;
+    }
+    return SphericalDirection{z, x->first};
+}
+
 Result<Expr> JacobianFactor(Expr output) {
     Context& ctx = output->context();
     Expr out = Simplify(output);
@@ -86,6 +126,12 @@ Result<Expr> JacobianFactor(Expr output) {
         }
         const ExprMatrix j = Jacobian({out}, u);
         return SimplifyFully(Pow(Abs(j[0][0]), Rational(-1)));
+    }
+    // On the unit sphere d omega = |dz d phi| whatever the sign of r, so the density is
+    // 1 / |det d(z, phi) / d(u_a, u_b)|: two partials instead of a Gram determinant of six.
+    if (auto sphere = MatchSpherical(out); sphere && n == 2) {
+        Expr det = Determinant(Jacobian({sphere->z, sphere->phi}, u));
+        return SimplifyFully(Pow(Abs(SimplifyFully(det)), Rational(-1)));
     }
     std::vector<LinearTerm> terms = Linearize(out);
     if (std::count_if(terms.begin(), terms.end(),
@@ -199,6 +245,61 @@ std::optional<Reflection> MatchReflection(Expr output) {
     return std::nullopt;
 }
 
+// -c + s h with c constant, h a unit half vector and s a scalar function of h chosen so that
+// the output has unit length: a refraction about h (c = eta wo, s from Snell's law), or any
+// direction with h = +-normalize(x + c).
+struct HalfVectorDirection {
+    Expr offset; // c
+    Expr half;   // h
+    Expr scale;  // s
+};
+
+std::optional<HalfVectorDirection> MatchHalfVectorDirection(Expr output) {
+    if (!output->Is(NodeKind::Add) || output->arity() != 2
+        || !(output->shape() == Shape::Vector(3))) {
+        return std::nullopt;
+    }
+    for (int k = 0; k < 2; ++k) {
+        Expr constant = output->operand(static_cast<std::size_t>(k));
+        Expr scaled = output->operand(static_cast<std::size_t>(1 - k));
+        if (!IsConstant(constant) || !scaled->Is(NodeKind::Mul)) {
+            continue;
+        }
+        Expr h = scaled->operands().back();
+        if (IsConstant(h) || !h->shape().IsVector()) {
+            continue;
+        }
+        std::vector<Expr> scale(scaled->operands().begin(), scaled->operands().end() - 1);
+        if (scale.empty() || std::any_of(scale.begin(), scale.end(), [](Expr f) {
+                return !f->shape().IsScalar();
+            })) {
+            continue;
+        }
+        if (!Simplify(Dot(h, h))->IsLiteral(Rational(1))) {
+            continue;
+        }
+        // |-c + s h|^2 = s^2 - 2 s (c.h) + c.c must be 1 identically: the density below is
+        // with respect to solid angle, which needs the output on the unit sphere. s depends on
+        // the uniforms only through h, so the proof runs over an abstract unit vector (a name
+        // no source identifier can take), where the simplifier sees c.h as one atom instead of
+        // a sum of scalarised components.
+        Context& ctx = output->context();
+        Expr unit = ctx.Parameter("half'", Shape::Vector(3), true);
+        Expr c = Simplify(Neg(constant));
+        Expr factor = Mul(std::move(scale));
+        Expr sc = Substitute(factor, {{h, unit}});
+        if (!IsConstant(sc)) {
+            continue;
+        }
+        Expr residual = sc * sc - 2 * sc * Dot(c, unit) + Dot(c, c) - 1;
+        if (!SimplifyFully(residual)->IsLiteral(Rational(0))) {
+            continue;
+        }
+        return HalfVectorDirection{c, h, factor};
+    }
+    return std::nullopt;
+}
+
 Measure MeasureOf(Expr output, std::size_t uniforms) {
     const int m = output->shape().IsScalar() ? 1 : output->shape().rows;
     if (static_cast<std::size_t>(m) == uniforms) {
@@ -245,8 +346,32 @@ Result<Density> DeriveDensity(Expr output, Expr point) {
         d.factor = *half;
         d.pointFactor = Simplify(Pow(Dot(s, s), Rational(1, 2))
                                  / (4 * Pow(Dot(c, c), Rational(1, 2)) * Abs(Dot(c, s))));
-        d.atSample = SimplifyFully(d.factor * Substitute(d.pointFactor, {{point, output}}));
+        // At the sample x + c = 2 (c.h) h, so the conversion is 1 / (4 |c| |c.h|): cheap to
+        // simplify, where substituting the whole output into the point factor is not.
+        d.atSample = Simplify(d.factor / (4 * Pow(Dot(c, c), Rational(1, 2)))
+                              * Pow(Abs(Dot(c, mirror->half)), Rational(-1)));
         d.measure = MeasureOf(output, 2);
+        return d;
+    }
+    if (auto refraction = MatchHalfVectorDirection(output)) {
+        Result<Expr> half = JacobianFactor(refraction->half);
+        if (!half) {
+            return half.error();
+        }
+        // h = +-normalize(v), v = x + c, maps the unit sphere of x onto that of h with
+        // d omega_h / d omega_x = |x.h| / |v|^2 = |x.v| / |v|^3 (the tangent plane of x
+        // projected onto that of h, over |v|^2). For a refraction, c = eta wo and |v| =
+        // eta wo.h + x.h: the textbook |x.h| / (eta wo.h + x.h)^2.
+        Expr v = point + refraction->offset;
+        Density d;
+        d.factor = *half;
+        d.pointFactor = Simplify(Abs(Dot(point, v)) * Pow(Dot(v, v), Rational(-3, 2)));
+        // At the sample v = s h, so the conversion is |x.h| / s^2 = |s - c.h| / s^2: cheap to
+        // simplify, where substituting the whole output into the point factor is not.
+        Expr s = refraction->scale;
+        d.atSample = Simplify(d.factor * Abs(s - Dot(refraction->offset, refraction->half))
+                              * Pow(s, Rational(-2)));
+        d.measure = Measure::SolidAngle;
         return d;
     }
     Result<Expr> factor = JacobianFactor(output);

@@ -5,30 +5,46 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <type_traits>
 
 namespace aether::symbolic {
 namespace {
 
+// Evaluates in T (T, or float for the accuracy checks of single-precision code): inputs
+// are rounded to T once and every operation is T's own, as generated code would do it.
+template <typename T>
 class Evaluator {
 public:
+    struct Val {
+        Shape shape;
+        std::array<T, 16> data{};
+        T operator[](int i) const { return data[static_cast<std::size_t>(i)]; }
+        T& operator[](int i) { return data[static_cast<std::size_t>(i)]; }
+    };
+
     explicit Evaluator(const Bindings& b) : bindings_(b) {}
 
-    Value Eval(Expr e) {
+    Val Eval(Expr e) {
         if (auto it = memo_.find(e.get()); it != memo_.end()) {
             return it->second;
         }
-        Value v = Compute(e);
+        Val v = Compute(e);
         memo_.emplace(e.get(), v);
         return v;
     }
 
 private:
-    double S(Expr e) { return Eval(e)[0]; }
+    T S(Expr e) { return Eval(e)[0]; }
 
-    static Value Real(double x) { return Value::Scalar(x); }
-    static Value Boolean(bool b) { return Value{Shape::Bool(), {b ? 1.0 : 0.0}}; }
+    static Val Real(T x) { return Val{Shape::Scalar(), {x}}; }
+    static Val Real(double x)
+        requires(!std::is_same_v<T, double>)
+    {
+        return Real(static_cast<T>(x));
+    }
+    static Val Boolean(bool b) { return Val{Shape::Bool(), {b ? T(1) : T(0)}}; }
 
-    Value Compute(Expr e) {
+    Val Compute(Expr e) {
         const auto op = [&](std::size_t i) { return S(e->operand(i)); };
         switch (e->kind()) {
         case NodeKind::Literal:
@@ -49,14 +65,18 @@ private:
                 throw std::invalid_argument("Evaluate: no " + e->shape().ToString()
                                             + " value for parameter " + e->name());
             }
-            return it->second;
+            Val v{it->second.shape, {}};
+            for (std::size_t i = 0; i < v.data.size(); ++i) {
+                v.data[i] = static_cast<T>(it->second.data[i]);
+            }
+            return v;
         }
         case NodeKind::Wild:
             throw std::invalid_argument("Evaluate: a pattern variable has no value");
         case NodeKind::Add: {
-            Value sum{e->shape(), {}};
+            Val sum{e->shape(), {}};
             for (Expr x : e->operands()) {
-                const Value v = Eval(x);
+                const Val v = Eval(x);
                 for (int i = 0; i < sum.shape.Size(); ++i) {
                     sum[i] += v[i];
                 }
@@ -64,10 +84,10 @@ private:
             return sum;
         }
         case NodeKind::Mul: {
-            double scale = 1;
-            Value result = Real(1);
+            T scale = 1;
+            Val result = Real(T(1));
             for (Expr x : e->operands()) {
-                const Value v = Eval(x);
+                const Val v = Eval(x);
                 if (v.shape.IsScalar()) {
                     scale *= v[0];
                 } else {
@@ -102,8 +122,8 @@ private:
         case NodeKind::Abs:
             return Real(std::fabs(op(0)));
         case NodeKind::Sign: {
-            const double x = op(0);
-            return Real(std::isnan(x) ? x : static_cast<double>((x > 0) - (x < 0)));
+            const T x = op(0);
+            return Real(std::isnan(x) ? x : static_cast<T>((x > 0) - (x < 0)));
         }
         case NodeKind::Min:
             return Real(std::fmin(op(0), op(1)));
@@ -126,17 +146,17 @@ private:
         case NodeKind::Not:
             return Boolean(op(0) == 0);
         case NodeKind::MakeVector: {
-            Value v{e->shape(), {}};
+            Val v{e->shape(), {}};
             for (std::size_t i = 0; i < e->arity(); ++i) {
                 v[static_cast<int>(i)] = op(i);
             }
             return v;
         }
         case NodeKind::MakeMatrix: {
-            Value m{e->shape(), {}};
+            Val m{e->shape(), {}};
             const int rows = e->shape().rows;
             for (std::size_t c = 0; c < e->arity(); ++c) {
-                const Value col = Eval(e->operand(c));
+                const Val col = Eval(e->operand(c));
                 for (int r = 0; r < rows; ++r) {
                     m[static_cast<int>(c) * rows + r] = col[r];
                 }
@@ -144,8 +164,8 @@ private:
             return m;
         }
         case NodeKind::Index: {
-            const Value v = Eval(e->operand(0));
-            Value r{e->shape(), {}};
+            const Val v = Eval(e->operand(0));
+            Val r{e->shape(), {}};
             const int n = e->shape().Size();
             for (int i = 0; i < n; ++i) {
                 r[i] = v[e->index() * n + i];
@@ -153,24 +173,25 @@ private:
             return r;
         }
         case NodeKind::Dot: {
-            const Value a = Eval(e->operand(0));
-            const Value b = Eval(e->operand(1));
-            double d = 0;
+            const Val a = Eval(e->operand(0));
+            const Val b = Eval(e->operand(1));
+            T d = 0;
             for (int i = 0; i < a.shape.rows; ++i) {
                 d += a[i] * b[i];
             }
             return Real(d);
         }
         case NodeKind::Cross: {
-            const Value a = Eval(e->operand(0));
-            const Value b = Eval(e->operand(1));
-            return Value::Vector(
-                {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]});
+            const Val a = Eval(e->operand(0));
+            const Val b = Eval(e->operand(1));
+            return Val{
+                Shape::Vector(3),
+                {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
         }
         case NodeKind::MatVec: {
-            const Value m = Eval(e->operand(0));
-            const Value v = Eval(e->operand(1));
-            Value r{e->shape(), {}};
+            const Val m = Eval(e->operand(0));
+            const Val v = Eval(e->operand(1));
+            Val r{e->shape(), {}};
             const int rows = m.shape.rows;
             for (int c = 0; c < m.shape.cols; ++c) {
                 for (int i = 0; i < rows; ++i) {
@@ -180,8 +201,8 @@ private:
             return r;
         }
         case NodeKind::Transpose: {
-            const Value m = Eval(e->operand(0));
-            Value t{m.shape, {}};
+            const Val m = Eval(e->operand(0));
+            Val t{m.shape, {}};
             const int n = m.shape.rows;
             for (int c = 0; c < n; ++c) {
                 for (int r = 0; r < n; ++r) {
@@ -195,7 +216,7 @@ private:
     }
 
     const Bindings& bindings_;
-    std::unordered_map<const Node*, Value> memo_;
+    std::unordered_map<const Node*, Val> memo_;
 };
 
 } // namespace
@@ -213,11 +234,16 @@ Value Value::Vector(std::vector<double> components) {
 }
 
 Value Evaluate(Expr e, const Bindings& bindings) {
-    return Evaluator(bindings).Eval(e);
+    const auto v = Evaluator<double>(bindings).Eval(e);
+    return Value{v.shape, v.data};
 }
 
 double EvaluateScalar(Expr e, const Bindings& bindings) {
     return Evaluate(e, bindings)[0];
+}
+
+float EvaluateScalarFloat(Expr e, const Bindings& bindings) {
+    return Evaluator<float>(bindings).Eval(e)[0];
 }
 
 } // namespace aether::symbolic

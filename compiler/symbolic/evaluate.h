@@ -31,5 +31,9 @@ struct Bindings {
 Value Evaluate(Expr e, const Bindings& bindings);
 // Evaluate for scalar expressions.
 double EvaluateScalar(Expr e, const Bindings& bindings);
+// A scalar expression evaluated in single precision: the bindings rounded to float once, then
+// every operation in float (C's float overloads), as single-precision generated code computes
+// it. The accuracy checks compare it with a high-precision reference.
+float EvaluateScalarFloat(Expr e, const Bindings& bindings);
 
 } // namespace aether::symbolic

@@ -59,3 +59,14 @@ TEST_CASE("vector and matrix operations evaluate componentwise", "[symbolic]") {
     CHECK(EvaluateScalar(Index(Index(f, 2), 0), bind) == 1.0);
     CHECK(EvaluateScalar(Index(Normalize(b), 2), bind) == Approx(2 / std::sqrt(5.0)));
 }
+
+TEST_CASE("float evaluation rounds inputs and operations to single precision", "[symbolic]") {
+    Context ctx;
+    Expr u0 = ctx.Uniform(0);
+    const Bindings b{{0.1}, {}};
+    // 1 - (1 - u) loses the low bits of u in float that double keeps.
+    const float lost = EvaluateScalarFloat(1 - (1 - u0 + ctx.Literal(0)), b);
+    CHECK(lost == 1.0f - (1.0f - 0.1f));
+    CHECK(static_cast<double>(lost) != EvaluateScalar(1 - (1 - u0), b));
+    CHECK(EvaluateScalarFloat(Sqrt(u0) * ctx.Pi(), b) == std::pow(0.1f, 0.5f) * 3.14159265f);
+}

@@ -518,9 +518,15 @@ Expr Together(Expr e) {
 }
 
 Expr SimplifyFully(Expr e) {
+    std::unordered_map<const Node*, Expr>& known = e->context().FullySimplifiedForms();
+    if (auto it = known.find(e.get()); it != known.end()) {
+        return it->second;
+    }
     Expr simple = Simplify(e);
     Expr together = Together(simple);
-    return Cost(together) < Cost(simple) ? together : simple;
+    Expr result = Cost(together) < Cost(simple) ? together : simple;
+    known.emplace(e.get(), result);
+    return result;
 }
 
 } // namespace aether::symbolic

@@ -22,6 +22,13 @@ public:
         if (auto it = memo_.find(e.get()); it != memo_.end()) {
             return it->second;
         }
+        // A trace must see every rule fire, so a traced run computes everything afresh.
+        std::unordered_map<const Node*, Expr>& known = e->context().SimplifiedForms();
+        if (!options_.trace) {
+            if (auto it = known.find(e.get()); it != known.end()) {
+                return it->second;
+            }
+        }
         std::vector<Expr> ops;
         bool changed = false;
         for (Expr x : e->operands()) {
@@ -32,6 +39,8 @@ public:
         Expr result = rebuilt == e ? ApplyRules(e) : Run(rebuilt);
         memo_.emplace(e.get(), result);
         memo_.emplace(result.get(), result);
+        known.emplace(e.get(), result);
+        known.emplace(result.get(), result);
         return result;
     }
 

@@ -300,3 +300,17 @@ TEST_CASE("the simplifier reaches a fixed point", "[symbolic]") {
     CHECK(ToString(s) == "exp(u0)");
     CHECK(Simplify(s) == s);
 }
+
+TEST_CASE("simplified forms are kept per context; a traced run still sees every rule",
+          "[symbolic]") {
+    Context ctx;
+    Expr u = ctx.Uniform(0);
+    Expr e = Pow(Sin(u), ctx.Literal(2)) + Pow(Cos(u), ctx.Literal(2));
+    Expr first = Simplify(e);
+    CHECK(first->IsLiteral(Rational(1)));
+    CHECK(ctx.SimplifiedForms().at(e.get()) == first);
+    CHECK(Simplify(e) == first);
+    std::vector<std::string> trace;
+    CHECK(Simplify(e, {&trace}) == first);
+    CHECK(std::find(trace.begin(), trace.end(), "add-pythagoras") != trace.end());
+}
