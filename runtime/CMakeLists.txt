@@ -2,15 +2,18 @@ set(AETHER_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 aether_add_library(aether_rt
     SOURCES
         bsdf/bsdf.cpp
+        bsdf/material.cpp
         bsdf/microfacet.cpp
         bsdf/rough_plastic.cpp
         emitter/emitter.cpp
         emitter/envmap.cpp
         film/film.cpp
+        film/splat_film.cpp
         film/image_io.cpp
         math/transform.cpp
         raycast/embree_raycaster.cpp
         raycast/scene_raycaster.cpp
+        raycast/visibility.cpp
         render/render_loop.cpp
         scene/bsdf_loader.cpp
         scene/named_materials.cpp
@@ -22,6 +25,7 @@ aether_add_library(aether_rt
         scene/xml_parser.cpp
         scene/xml_values.cpp
         sensor/perspective.cpp
+        sensor/thin_lens.cpp
         shapes/obj_reader.cpp
         shapes/ply_reader.cpp
         shapes/primitives.cpp
@@ -29,6 +33,8 @@ aether_add_library(aether_rt
         shapes/shape_mesh.cpp
         shapes/triangle_mesh.cpp
         support/library_versions.cpp
+        texture/bitmap.cpp
+        texture/texture.cpp
     DEPENDS
         embree
         OpenImageIO::OpenImageIO
@@ -39,15 +45,18 @@ aether_add_library(aether_rt
 aether_add_unit_tests(aether_rt_tests
     SOURCES
         bsdf/bsdf_test.cpp
+        bsdf/material_test.cpp
         emitter/emitter_test.cpp
         estimator/estimator_test.cpp
         film/film_test.cpp
+        film/splat_film_test.cpp
         math/frame_test.cpp
         math/transform_test.cpp
         math/vector_test.cpp
         raycast/embree_raycaster_test.cpp
         path/path_storage_test.cpp
         raycast/scene_raycaster_test.cpp
+        raycast/visibility_test.cpp
         render/render_loop_test.cpp
         sampler/pcg32_test.cpp
         sampler/sampler_test.cpp
@@ -56,9 +65,11 @@ aether_add_unit_tests(aether_rt_tests
         scene/spectrum_test.cpp
         scene/xml_values_test.cpp
         sensor/perspective_test.cpp
+        sensor/thin_lens_test.cpp
         shapes/shapes_test.cpp
         support/allocation_count_test.cpp
         support/library_versions_test.cpp
+        texture/texture_test.cpp
     DEPENDS aether_rt)
 
 # Tests find their input files (tests/data/) through this definition, never an absolute path.

@@ -35,14 +35,31 @@ public:
         return std::visit([](const auto& m) { return m.Flags(); }, material_);
     }
     const Variant& Material() const { return material_; }
+    Variant& MutableMaterial() { return material_; }
 
 private:
     Variant material_;
 };
 
-// The material of scene.bsdfs[index]. Textured parameters are a SceneError: evaluation here
-// takes no surface position, so a texture could only be silently replaced by a constant.
-Bsdf BuildBsdf(const SceneDescription& scene, int index);
+// The colour parameters a texture may drive (those Mitsuba 3 accepts a texture for).
+enum class ColorSlot {
+    Reflectance,
+    DiffuseReflectance,
+    SpecularReflectance,
+    SpecularTransmittance
+};
+struct TexturedSlot {
+    ColorSlot slot;
+    int texture; // index into SceneDescription::textures
+};
+using TexturedSlots = std::vector<TexturedSlot>;
+
+// The material of scene.bsdfs[index]. Without `front` (and `back`, for the back of a twosided
+// material) a textured parameter is a SceneError: a texture could otherwise only be silently
+// replaced by a constant. With them, textured parameters are listed there and left black, for
+// BuildMaterial to fill in per surface point.
+Bsdf BuildBsdf(const SceneDescription& scene, int index, TexturedSlots* front = nullptr,
+               TexturedSlots* back = nullptr);
 std::vector<Bsdf> BuildBsdfs(const SceneDescription& scene);
 
 } // namespace aether::rt

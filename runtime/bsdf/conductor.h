@@ -25,6 +25,7 @@ public:
         }
         return FresnelConductor(wo.z, eta_, k_) * specularReflectance_;
     }
+    void SetSpecularReflectance(Rgb value) { specularReflectance_ = value; }
 
 private:
     Rgb eta_, k_, specularReflectance_;

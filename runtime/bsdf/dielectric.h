@@ -27,6 +27,8 @@ public:
     BsdfFlags Flags() const {
         return BsdfFlags::Reflection | BsdfFlags::Transmission | BsdfFlags::Specular;
     }
+    void SetSpecularReflectance(Rgb value) { specularReflectance_ = value; }
+    void SetSpecularTransmittance(Rgb value) { specularTransmittance_ = value; }
 
     DielectricLobes SpecularWeights(Vec3f wo, TransportMode mode) const {
         const FresnelDielectricResult fr = FresnelDielectric(wo.z, eta_);

@@ -20,6 +20,8 @@ public:
         return reflectance_ * std::numbers::inv_pi_v<float>;
     }
     BsdfFlags Flags() const { return BsdfFlags::Reflection | BsdfFlags::Diffuse; }
+    // Textured materials (see material.h) refill their colours per surface point.
+    void SetReflectance(Rgb value) { reflectance_ = value; }
 
 private:
     Rgb reflectance_;

@@ -1,6 +1,7 @@
 #include "bsdf/microfacet.h"
 
 #include "bsdf/special_functions.h"
+#include "math/sampling.h"
 
 #include <cmath>
 #include <numbers>
@@ -10,22 +11,6 @@ namespace aether::rt {
 namespace {
 
 constexpr float kPi = std::numbers::pi_v<float>;
-
-// Shirley and Chiu's concentric map of [0,1)^2 onto the unit disk.
-Vec2f SampleUniformDiskConcentric(Vec2f u) {
-    const float x = 2 * u.x - 1, y = 2 * u.y - 1;
-    if (x == 0 && y == 0) {
-        return {0, 0};
-    }
-    const bool steep = std::abs(x) < std::abs(y);
-    const float r = steep ? y : x;
-    const float rp = steep ? x : y;
-    float phi = 0.25f * kPi * rp / r;
-    if (steep) {
-        phi = 0.5f * kPi - phi;
-    }
-    return {r * std::cos(phi), r * std::sin(phi)};
-}
 
 } // namespace
 

@@ -32,6 +32,8 @@ public:
     BsdfFlags Flags() const {
         return BsdfFlags::Reflection | BsdfFlags::Diffuse | BsdfFlags::Specular;
     }
+    void SetDiffuseReflectance(Rgb value) { diffuseReflectance_ = value; }
+    void SetSpecularReflectance(Rgb value) { specularReflectance_ = value; }
 
     // Weight of the mirror lobe towards (-wo.x, -wo.y, wo.z).
     Rgb SpecularWeight(Vec3f wo) const {

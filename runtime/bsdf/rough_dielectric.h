@@ -53,6 +53,8 @@ public:
     BsdfFlags Flags() const {
         return BsdfFlags::Reflection | BsdfFlags::Transmission | BsdfFlags::Glossy;
     }
+    void SetSpecularReflectance(Rgb value) { specularReflectance_ = value; }
+    void SetSpecularTransmittance(Rgb value) { specularTransmittance_ = value; }
 
 private:
     MicrofacetDistribution distrib_;

@@ -25,6 +25,8 @@ public:
     BsdfFlags Flags() const {
         return BsdfFlags::Reflection | BsdfFlags::Diffuse | BsdfFlags::Glossy;
     }
+    void SetDiffuseReflectance(Rgb value) { diffuseReflectance_ = value; }
+    void SetSpecularReflectance(Rgb value) { specularReflectance_ = value; }
 
     // Fraction of light arriving at cosine cosTheta that enters the coating.
     float ExternalTransmittance(float cosTheta) const;

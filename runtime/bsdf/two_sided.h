@@ -44,6 +44,8 @@ public:
         const auto flags = [](const auto& side) { return side.Flags(); };
         return std::visit(flags, front_) | std::visit(flags, back_);
     }
+    // The material on one side, for textured parameters to be filled in (see material.h).
+    OneSidedBsdf& Side(bool back) { return back ? back_ : front_; }
 
 private:
     OneSidedBsdf front_, back_;

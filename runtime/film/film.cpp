@@ -3,10 +3,14 @@
 #include "film/image_io.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 namespace aether::rt {
+
+namespace fs = std::filesystem;
 
 Film::Film(int width, int height, PixelFilter filter)
     : width_(width), height_(height), filter_(filter) {
@@ -40,14 +44,34 @@ void Film::AddSample(Vec2f pFilm, Rgb radiance) {
             if (w == 0) {
                 continue;
             }
-            Accumulator& a = pixels_[static_cast<size_t>(y) * static_cast<size_t>(width_)
-                                     + static_cast<size_t>(x)];
+            Accumulator& a = At(x, y);
             a.r += double(w) * radiance.r;
             a.g += double(w) * radiance.g;
             a.b += double(w) * radiance.b;
             a.weight += w;
         }
     }
+    const int px = static_cast<int>(std::floor(pFilm.x)),
+              py = static_cast<int>(std::floor(pFilm.y));
+    if (px >= 0 && py >= 0 && px < width_ && py < height_) {
+        Accumulator& a = At(px, py);
+        for (int c = 0; c < 3; ++c) {
+            a.m1[c] += radiance[c];
+            a.m2[c] += double(radiance[c]) * radiance[c];
+        }
+        ++a.count;
+    }
+}
+
+// Unchecked: AddSample clamps its pixel range. The const lookup serves the public accessors
+// and checks.
+Film::Accumulator& Film::At(int x, int y) {
+    return pixels_[static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x)];
+}
+
+const Film::Accumulator& Film::At(int x, int y) const {
+    return pixels_.at(static_cast<size_t>(y) * static_cast<size_t>(width_)
+                      + static_cast<size_t>(x));
 }
 
 void Film::Merge(const Film& other) {
@@ -59,13 +83,17 @@ void Film::Merge(const Film& other) {
         pixels_[i].g += other.pixels_[i].g;
         pixels_[i].b += other.pixels_[i].b;
         pixels_[i].weight += other.pixels_[i].weight;
+        for (int c = 0; c < 3; ++c) {
+            pixels_[i].m1[c] += other.pixels_[i].m1[c];
+            pixels_[i].m2[c] += other.pixels_[i].m2[c];
+        }
+        pixels_[i].count += other.pixels_[i].count;
     }
     dropped_ += other.dropped_;
 }
 
 Rgb Film::Pixel(int x, int y) const {
-    const Accumulator& a =
-        pixels_.at(static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x));
+    const Accumulator& a = At(x, y);
     if (a.weight <= 0) {
         return Rgb(0);
     }
@@ -85,8 +113,64 @@ std::vector<float> Film::Pixels() const {
     return out;
 }
 
-void Film::Write(const std::string& path) const {
-    WriteImage(path, {width_, height_, 3, Pixels()});
+Rgb Film::Variance(int x, int y) const {
+    const Accumulator& a = At(x, y);
+    if (a.count == 0) {
+        return Rgb(0);
+    }
+    const double n = static_cast<double>(a.count);
+    Rgb v;
+    for (int c = 0; c < 3; ++c) {
+        const double mean = a.m1[c] / n;
+        // Rounding can leave m2 - m1^2 slightly negative for constant samples.
+        v[c] = static_cast<float>(std::max(0.0, a.m2[c] / n - mean * mean));
+    }
+    return v;
+}
+
+long long Film::SampleCount(int x, int y) const {
+    return At(x, y).count;
+}
+
+void Film::Write(const std::string& path, const FilmOutput& output) const {
+    if (output.splats && (output.splats->Width() != width_ || output.splats->Height() != height_)) {
+        throw std::invalid_argument("the splat film's size differs from the film's");
+    }
+    std::string ext = fs::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const bool exr = ext == ".exr";
+    const bool channels = output.aovs && exr;
+    Image image{width_, height_, channels ? 7 : 3, {}};
+    image.pixels.reserve(pixels_.size() * static_cast<size_t>(image.channels));
+    Image variance{width_, height_, 3, {}}, count{width_, height_, 1, {}};
+    for (int y = 0; y < height_; ++y) {
+        for (int x = 0; x < width_; ++x) {
+            Rgb c = Pixel(x, y);
+            if (output.splats) {
+                c += output.splatScale * output.splats->Sum(x, y);
+            }
+            image.pixels.insert(image.pixels.end(), {c.r, c.g, c.b});
+            if (!output.aovs) {
+                continue;
+            }
+            const Rgb v = Variance(x, y);
+            const auto n = static_cast<float>(SampleCount(x, y));
+            Image& vTarget = channels ? image : variance;
+            vTarget.pixels.insert(vTarget.pixels.end(), {v.r, v.g, v.b});
+            (channels ? image : count).pixels.push_back(n);
+        }
+    }
+    static const std::string kAovChannels[] = {"R",          "G",          "B",    "variance.R",
+                                               "variance.G", "variance.B", "count"};
+    WriteImage(path, image,
+               channels ? std::span<const std::string>(kAovChannels)
+                        : std::span<const std::string>());
+    if (output.aovs && !exr) {
+        const fs::path p(path);
+        WriteImage((p.parent_path() / (p.stem().string() + ".variance.pfm")).string(), variance);
+        WriteImage((p.parent_path() / (p.stem().string() + ".count.pfm")).string(), count);
+    }
 }
 
 } // namespace aether::rt

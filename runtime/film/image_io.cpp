@@ -69,7 +69,8 @@ void MoveIntoPlace(const std::string& temporary, const std::string& path) {
 
 } // namespace
 
-void WriteImage(const std::string& path, const Image& image) {
+void WriteImage(const std::string& path, const Image& image,
+                std::span<const std::string> channelNames) {
     const std::string ext = Extension(path);
     if (ext != ".exr" && ext != ".png" && ext != ".pfm" && ext != ".hdr") {
         throw SceneError({path, 0}, "unsupported image format \"" + ext
@@ -81,11 +82,14 @@ void WriteImage(const std::string& path, const Image& image) {
                       * static_cast<size_t>(image.channels)) {
         throw SceneError({path, 0}, "image dimensions do not match its pixel data");
     }
+    if (!channelNames.empty() && channelNames.size() != static_cast<size_t>(image.channels)) {
+        throw SceneError({path, 0}, "image channel names do not match its channel count");
+    }
+    if (ext != ".exr" && image.channels != 1 && image.channels != 3) {
+        throw SceneError({path, 0}, ext.substr(1) + " images hold 1 or 3 channels, not "
+                                        + std::to_string(image.channels));
+    }
     if (ext == ".pfm") {
-        if (image.channels != 1 && image.channels != 3) {
-            throw SceneError({path, 0},
-                             "PFM holds 1 or 3 channels, not " + std::to_string(image.channels));
-        }
         const std::string temporary = TemporaryName(path);
         try {
             WritePfm(temporary, image);
@@ -97,8 +101,11 @@ void WriteImage(const std::string& path, const Image& image) {
         MoveIntoPlace(temporary, path);
         return;
     }
-    OIIO::ImageBuf buffer(
-        OIIO::ImageSpec(image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT));
+    OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT);
+    if (!channelNames.empty()) {
+        spec.channelnames.assign(channelNames.begin(), channelNames.end());
+    }
+    OIIO::ImageBuf buffer(spec);
     buffer.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, image.pixels.data());
     OIIO::ImageBuf out;
     OIIO::TypeDesc format = OIIO::TypeDesc::FLOAT;
@@ -109,7 +116,8 @@ void WriteImage(const std::string& path, const Image& image) {
         format = OIIO::TypeDesc::UINT8;
     } else {
         out.copy(buffer);
-        format = ext == ".exr" ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT; // .hdr: RGBE
+        const bool half = ext == ".exr" && image.channels <= 3;
+        format = half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT; // .hdr: RGBE
     }
     if (out.has_error()) {
         throw SceneError({path, 0}, "cannot prepare the image: " + out.geterror());

@@ -1,7 +1,9 @@
+#include "film/splat_film.h"
 #include "render/render_loop.h"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -52,6 +54,46 @@ TEST_CASE("renders are the same with 1 and 16 threads", "[render]") {
         options.seed = 18;
         CHECK(Render(options, Radiance, log).pixels != a.pixels);
     }
+}
+
+TEST_CASE("splatted images are the same with 1 and 16 threads", "[render][film]") {
+    // Every sample splats twice at positions drawn from its sampler, so pixels receive splats
+    // from many tiles in a scheduling-dependent order. Fixed-point sums make the results equal
+    // bit for bit; a float or double atomic sum can differ in the last bits (exact equality
+    // is the tolerance, and the check fails for any order-dependent accumulation).
+    auto splatted = [](int threads) {
+        SplatFilm splats(37, 29, PixelFilter::Gaussian());
+        RenderOptions options;
+        options.width = 37;
+        options.height = 29;
+        options.samplesPerPixel = 4;
+        options.tileSize = 4;
+        options.sampler = SamplerType::Independent;
+        options.seed = 5;
+        options.threads = threads;
+        std::ostringstream log;
+        Render(
+            options,
+            [&](Vec2f pFilm, Sampler& sampler) {
+                for (int i = 0; i < 2; ++i) {
+                    const Vec2f u = sampler.Get2D();
+                    splats.AddSplat({u.x * 37, u.y * 29}, Rgb(u.x, 0.1f / (u.y + 0.01f), 0.3f));
+                }
+                return Rgb(pFilm.x);
+            },
+            log);
+        std::vector<float> sums;
+        for (int y = 0; y < 29; ++y) {
+            for (int x = 0; x < 37; ++x) {
+                const Rgb s = splats.Sum(x, y);
+                sums.insert(sums.end(), {s.r, s.g, s.b});
+            }
+        }
+        return sums;
+    };
+    const std::vector<float> one = splatted(1);
+    CHECK(one == splatted(16));
+    CHECK(*std::max_element(one.begin(), one.end()) > 0);
 }
 
 TEST_CASE("a render reports itself in one summary line and no progress bar when asked not to",

@@ -79,8 +79,7 @@ float PerspectiveCamera::Importance(Vec3f dir) const {
     if (!(d.z > 0) || !RasterForDirection(dir)) {
         return 0;
     }
-    const float area = 4 * tanHalfX_ * tanHalfY_;
-    return 1 / (area * d.z * d.z * d.z);
+    return 1 / (FilmArea() * d.z * d.z * d.z);
 }
 
 } // namespace aether::rt

@@ -32,6 +32,8 @@ public:
     // area on the plane at distance 1: with it ∫ We dω over the frustum is 1, so a light
     // tracing splat of weight f · We / p lands in pixel units that match a camera ray's.
     float Importance(Vec3f dir) const;
+    // A: the film's area on the plane at distance 1.
+    float FilmArea() const { return 4 * tanHalfX_ * tanHalfY_; }
 
 private:
     Transform cameraToWorld_, worldToCamera_;

@@ -1,6 +1,7 @@
-# Aether's environment map lookup and perspective camera against Mitsuba 3.9.1 (scalar_rgb):
-# endpoint-eval evaluates Aether's side, compare_mitsuba.py writes the scene and queries, calls
-# Mitsuba and compares. A missing mitsuba module fails the test rather than skipping it.
+# Aether's environment map lookup, cameras, textures and textured BSDFs against Mitsuba 3.9.1
+# (scalar_rgb): endpoint-eval evaluates Aether's side, compare_mitsuba.py writes the scenes and
+# queries, calls Mitsuba and compares. A missing mitsuba module fails the test rather than
+# skipping it.
 add_executable(endpoint-eval endpoint_eval.cpp)
 target_link_libraries(endpoint-eval PRIVATE aether_rt aether_warnings)
 

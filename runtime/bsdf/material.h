@@ -1,0 +1,51 @@
+// A BSDF whose colour parameters may be textures, pbrt-v4's Material: At(uv) is the Bsdf at a
+// surface point, its textured colours evaluated at the hit's uv. The untextured parts (Fresnel
+// terms, microfacet tables) are built once; a lookup copies the fixed-size Bsdf and refills
+// its textured colours, so it allocates nothing.
+#pragma once
+
+#include "bsdf/bsdf.h"
+#include "math/rgb.h"
+#include "math/vector.h"
+#include "scene/scene_description.h"
+#include "texture/texture.h"
+
+#include <array>
+#include <span>
+#include <vector>
+
+namespace aether::rt {
+
+class Material {
+public:
+    // `bsdf` with the textured slots BuildBsdf listed for its front and back; `textures` are
+    // the scene's, as BuildTextures gives them, and must outlive the material.
+    Material(Bsdf bsdf, const TexturedSlots& front, const TexturedSlots& back,
+             std::span<const Texture> textures);
+
+    Bsdf At(Vec2f uv) const;
+    Rgb Eval(Vec3f wo, Vec3f wi, Vec2f uv, TransportMode mode = TransportMode::Radiance) const {
+        return At(uv).Eval(wo, wi, mode);
+    }
+    BsdfFlags Flags() const { return bsdf_.Flags(); }
+    bool Textured() const { return count_ > 0; }
+
+private:
+    struct Binding {
+        ColorSlot slot;
+        bool back; // the back of a twosided material
+        const Texture* texture;
+    };
+
+    Bsdf bsdf_;
+    // Four colour slots on each of two sides at most.
+    std::array<Binding, 8> bindings_{};
+    int count_ = 0;
+};
+
+// The material of scene.bsdfs[index]; a texture index outside `textures` is a SceneError.
+Material BuildMaterial(const SceneDescription& scene, int index, std::span<const Texture> textures);
+std::vector<Material> BuildMaterials(const SceneDescription& scene,
+                                     std::span<const Texture> textures);
+
+} // namespace aether::rt

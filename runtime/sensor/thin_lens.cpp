@@ -1,0 +1,53 @@
+#include "sensor/thin_lens.h"
+
+#include "math/sampling.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace aether::rt {
+
+ThinLensCamera::ThinLensCamera(const SensorDesc& sensor)
+    : pinhole_(sensor), cameraToWorld_(sensor.toWorld), worldToCamera_(sensor.toWorld.Inverse()),
+      forward_(Normalize(sensor.toWorld.ApplyVector({0, 0, 1}))),
+      apertureRadius_(sensor.apertureRadius), focusDistance_(sensor.focusDistance),
+      nearClip_(sensor.nearClip), farClip_(sensor.farClip) {}
+
+Vec3f ThinLensCamera::SampleLens(Vec2f u) const {
+    const Vec2f disk = apertureRadius_ * SampleUniformDiskConcentric(u);
+    return cameraToWorld_.ApplyPoint({disk.x, disk.y, 0});
+}
+
+CameraRay ThinLensCamera::GenerateRay(Vec2f raster, Vec2f uLens) const {
+    const Vec2f disk = apertureRadius_ * SampleUniformDiskConcentric(uLens);
+    const Vec3f lens{disk.x, disk.y, 0};
+    // The pinhole direction has unit z in camera space, so scaling it by the focus distance
+    // lands on the focal plane.
+    const Vec3f pinhole = worldToCamera_.ApplyVector(pinhole_.DirectionForRaster(raster));
+    const Vec3f focus = pinhole * (focusDistance_ / pinhole.z);
+    const Vec3f d = Normalize(focus - lens);
+    return {cameraToWorld_.ApplyPoint(lens), Normalize(cameraToWorld_.ApplyVector(d)),
+            nearClip_ / d.z, farClip_ / d.z};
+}
+
+std::optional<Vec2f> ThinLensCamera::RasterPosition(Vec3f p, Vec3f pLens) const {
+    const Vec3f pc = worldToCamera_.ApplyPoint(p), lens = worldToCamera_.ApplyPoint(pLens);
+    if (!(pc.z > 0)) {
+        return std::nullopt;
+    }
+    // Where the line from the lens point through p meets the focal plane; the pinhole ray
+    // through the centre to that point gives the raster position.
+    const Vec3f focus = lens + (pc - lens) * ((focusDistance_ - lens.z) / (pc.z - lens.z));
+    return pinhole_.RasterForDirection(cameraToWorld_.ApplyVector(focus));
+}
+
+float ThinLensCamera::Importance(Vec3f pLens, Vec3f dir) const {
+    const Vec3f d = Normalize(worldToCamera_.ApplyVector(dir));
+    if (!(d.z > 0) || !RasterPosition(pLens + dir, pLens)) {
+        return 0;
+    }
+    const float lensArea = std::numbers::pi_v<float> * apertureRadius_ * apertureRadius_;
+    return 1 / (pinhole_.FilmArea() * lensArea * d.z * d.z * d.z);
+}
+
+} // namespace aether::rt
