@@ -13,6 +13,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
+std::unique_ptr<LoadedModule> ParseModule(std::string name, const SourceFile& file,
+                                          DiagnosticEngine& diags, ParserLimits limits) {
+    auto module = std::make_unique<LoadedModule>();
+    module->name = std::move(name);
+    module->file = &file;
+    module->tokens = Lex(file, diags);
+    module->ast = frontend::Parse(file, module->tokens, diags, limits);
+    return module;
+}
+
 std::string DottedName(const Import& import) {
     std::string name;
     for (const Identifier& part : import.path) {
@@ -51,12 +61,7 @@ public:
 
 private:
     LoadedModule& Parse(std::string name, const SourceFile& file) {
-        auto module = std::make_unique<LoadedModule>();
-        module->name = std::move(name);
-        module->file = &file;
-        module->tokens = Lex(file, diags_);
-        module->ast = frontend::Parse(file, module->tokens, diags_, options_.limits);
-        program_.modules.push_back(std::move(module));
+        program_.modules.push_back(ParseModule(std::move(name), file, diags_, options_.limits));
         return *program_.modules.back();
     }
 
@@ -157,11 +162,8 @@ Program LoadProgram(const std::vector<std::string>& roots, const LoadOptions& op
 
 Program LoadSource(std::string name, std::string text, SourceManager& sources,
                    DiagnosticEngine& diags) {
-    auto module = std::make_unique<LoadedModule>();
-    module->file = &sources.AddFile(name, std::move(text));
-    module->name = std::move(name);
-    module->tokens = Lex(*module->file, diags);
-    module->ast = frontend::Parse(*module->file, module->tokens, diags);
+    const SourceFile& file = sources.AddFile(name, std::move(text));
+    auto module = ParseModule(std::move(name), file, diags, {});
     module->imports.assign(module->ast.imports.size(), nullptr);
     Program program;
     program.modules.push_back(std::move(module));
