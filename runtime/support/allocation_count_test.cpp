@@ -13,6 +13,22 @@ std::atomic<long long> allocations{0};
 
 } // namespace
 
+#if defined(__SANITIZE_ADDRESS__)
+// Under AddressSanitizer the sanitizer owns operator new: libstdc++'s own allocations reach it
+// directly, so a replacement here would free them with the wrong function. Its allocation hook
+// sees every allocation, from malloc and from operator new alike.
+#include <sanitizer/allocator_interface.h>
+
+namespace {
+
+void CountAllocation(const volatile void*, std::size_t) {
+    ++allocations;
+}
+
+const int installed = __sanitizer_install_malloc_and_free_hooks(CountAllocation, nullptr);
+
+} // namespace
+#else
 // The replaceable global allocation functions ([new.delete.single]); the array forms and the
 // nothrow forms forward to these by default.
 void* operator new(std::size_t size) {
@@ -28,6 +44,7 @@ void operator delete(void* p) noexcept {
 void operator delete(void* p, std::size_t) noexcept {
     std::free(p);
 }
+#endif
 
 long long aether::rt::AllocationCount() {
     return allocations.load();
