@@ -17,7 +17,10 @@ std::atomic<long long> allocations{0};
 // Under AddressSanitizer the sanitizer owns operator new: libstdc++'s own allocations reach it
 // directly, so a replacement here would free them with the wrong function. Its allocation hook
 // sees every allocation, from malloc and from operator new alike.
-#include <sanitizer/allocator_interface.h>
+// Declared here: GCC ships the sanitizer runtime, not its interface headers.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*onMalloc)(const volatile void*,
+                                                                          std::size_t),
+                                                         void (*onFree)(const volatile void*));
 
 namespace {
 
@@ -25,7 +28,11 @@ void CountAllocation(const volatile void*, std::size_t) {
     ++allocations;
 }
 
-const int installed = __sanitizer_install_malloc_and_free_hooks(CountAllocation, nullptr);
+void IgnoreFree(const volatile void*) {}
+
+// The sanitizer refuses a null hook; the count needs allocations only.
+[[maybe_unused]] const int installed =
+    __sanitizer_install_malloc_and_free_hooks(CountAllocation, IgnoreFree);
 
 } // namespace
 #else
