@@ -7,6 +7,7 @@ aether_add_library(aether_symbolic
         canonical_order.cpp
         ops.cpp
         printer.cpp
+        print_layout.cpp
         latex_printer.cpp
         mutator.cpp
         substitute.cpp

@@ -1,20 +1,16 @@
 #include "symbolic/latex_printer.h"
 
 #include "symbolic/context.h"
+#include "symbolic/print_layout.h"
 
 #include <vector>
 
 namespace aether::symbolic {
 namespace {
 
-// Binding strength, loosest first, as in printer.cpp: LaTeX needs parentheses at the same
-// places as the text form, except inside \frac, \sqrt and exponents, which group by braces.
-enum Prec { kOr = 1, kAnd, kCompare, kSum, kProduct, kUnary, kPower, kAtom };
-
-struct Printed {
-    std::string text;
-    int prec;
-};
+// LaTeX needs parentheses where the text form does, except inside \frac, \sqrt and exponents,
+// which group by braces.
+using namespace print_layout;
 
 Printed Print(Expr e);
 
@@ -33,10 +29,6 @@ std::string Arguments(Expr e) {
 
 std::string Function(const char* name, Expr e) {
     return std::string(name) + "\\left(" + Arguments(e) + "\\right)";
-}
-
-bool IsNegativeLiteral(Expr e) {
-    return e->IsLiteral() && e->value().IsNegative();
 }
 
 // Names may contain '_', which LaTeX reads as a subscript.
@@ -69,41 +61,24 @@ std::string Power(Expr base, const Rational& p) {
 // A product as coefficient times numerator factors over denominator factors (those raised to
 // a negative literal power).
 Printed PrintProduct(Expr e) {
-    Rational coefficient = 1;
-    std::vector<Expr> num;
+    const ProductLayout layout = LayOutProduct(e);
+    const bool negative = layout.coefficient.IsNegative();
+    const Rational c = negative ? Negate(layout.coefficient) : layout.coefficient;
     std::vector<std::string> den;
-    auto factor = [&](Expr x) {
-        if (x->IsLiteral()) {
-            if (const auto product = Mul(coefficient, x->value())) {
-                coefficient = *product;
-                return;
-            }
-        }
-        if (x->Is(NodeKind::Pow) && IsNegativeLiteral(x->operand(1))) {
-            den.push_back(Power(x->operand(0), Negate(x->operand(1)->value())));
-        } else {
-            num.push_back(x);
-        }
-    };
-    if (e->Is(NodeKind::Mul)) {
-        for (Expr x : e->operands()) {
-            factor(x);
-        }
-    } else {
-        factor(e);
-    }
-    const bool negative = coefficient.IsNegative();
-    const Rational c = negative ? Negate(coefficient) : coefficient;
     if (c.den() != 1) {
-        den.insert(den.begin(), std::to_string(c.den()));
+        den.push_back(std::to_string(c.den()));
+    }
+    for (const auto& [base, power] : layout.denominator) {
+        den.push_back(Power(base, power));
     }
     // A lone numerator of a fraction needs no parentheses: the braces of \frac group it.
-    const int numeratorPrec = !den.empty() && num.size() == 1 && c.num() == 1 ? 0 : kProduct;
+    const int numeratorPrec =
+        !den.empty() && layout.numerator.size() == 1 && c.num() == 1 ? 0 : kProduct;
     std::vector<std::string> numerator;
-    if (c.num() != 1 || num.empty()) {
+    if (c.num() != 1 || layout.numerator.empty()) {
         numerator.push_back(std::to_string(c.num()));
     }
-    for (Expr x : num) {
+    for (Expr x : layout.numerator) {
         numerator.push_back(At(x, numeratorPrec));
     }
     auto join = [](const std::vector<std::string>& parts) {
@@ -121,23 +96,8 @@ Printed PrintProduct(Expr e) {
     return {s, den.empty() ? kProduct : kAtom};
 }
 
-// Negated terms go last, so that v1 - v0 does not read -v0 + v1.
 Printed PrintSum(Expr e) {
-    std::vector<Printed> positive;
-    std::vector<Printed> negative;
-    for (Expr t : e->operands()) {
-        Printed term = Print(t);
-        (term.prec == kUnary && term.text.starts_with("-") ? negative : positive).push_back(term);
-    }
-    std::string s;
-    for (const Printed& term : positive) {
-        const std::string text = term.prec <= kSum ? "\\left(" + term.text + "\\right)" : term.text;
-        s += s.empty() ? text : " + " + text;
-    }
-    for (const Printed& term : negative) {
-        s += s.empty() ? term.text : " - " + term.text.substr(1);
-    }
-    return {s, kSum};
+    return JoinSum(e, Print, [](const std::string& t) { return "\\left(" + t + "\\right)"; });
 }
 
 Printed Binary(Expr e, const char* op, int prec) {

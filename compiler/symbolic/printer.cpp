@@ -1,6 +1,7 @@
 #include "symbolic/printer.h"
 
 #include "symbolic/context.h"
+#include "symbolic/print_layout.h"
 
 #include <ostream>
 #include <vector>
@@ -8,13 +9,7 @@
 namespace aether::symbolic {
 namespace {
 
-// Binding strength, loosest first.
-enum Prec { kOr = 1, kAnd, kCompare, kSum, kProduct, kUnary, kPower, kAtom };
-
-struct Printed {
-    std::string text;
-    int prec;
-};
+using namespace print_layout;
 
 Printed Print(Expr e);
 
@@ -35,51 +30,6 @@ bool IsNegativeLiteral(Expr e) {
     return e->IsLiteral() && e->value().IsNegative();
 }
 
-// A product's factors, split into a rational coefficient, numerator and denominator factors
-// (those raised to a negative literal power, with the power negated).
-struct Fraction {
-    Rational coefficient = 1;
-    std::vector<std::string> num;
-    std::vector<std::string> den;
-};
-
-Fraction Split(Expr e) {
-    Fraction f;
-    auto factor = [&](Expr x) {
-        if (x->IsLiteral()) {
-            // An unsimplified product may have several literals; they print as one.
-            const auto product = Mul(f.coefficient, x->value());
-            if (product) {
-                f.coefficient = *product;
-            } else {
-                f.num.push_back(At(x, kAtom));
-            }
-        } else if (x->Is(NodeKind::Pow) && IsNegativeLiteral(x->operand(1))) {
-            const Rational p = Negate(x->operand(1)->value());
-            Expr base = x->operand(0);
-            if (p.IsOne()) {
-                f.den.push_back(At(base, kPower));
-            } else if (p == Rational(1, 2)) {
-                f.den.push_back(std::string("sqrt(") + At(base, 0) + ")");
-            } else if (p.IsInteger()) {
-                f.den.push_back(At(base, kAtom) + std::string("^") + p.ToString());
-            } else {
-                f.den.push_back(At(base, kAtom) + std::string("^(") + p.ToString() + ")");
-            }
-        } else {
-            f.num.push_back(At(x, kProduct));
-        }
-    };
-    if (e->Is(NodeKind::Mul)) {
-        for (Expr x : e->operands()) {
-            factor(x);
-        }
-    } else {
-        factor(e);
-    }
-    return f;
-}
-
 std::string Join(const std::vector<std::string>& parts) {
     std::string s;
     for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -88,20 +38,38 @@ std::string Join(const std::vector<std::string>& parts) {
     return s;
 }
 
+// A power of a denominator: b, sqrt(b), b^2, b^(3/2).
+std::string DenominatorFactor(Expr base, const Rational& p) {
+    if (p.IsOne()) {
+        return At(base, kPower);
+    }
+    if (p == Rational(1, 2)) {
+        return std::string("sqrt(") + At(base, 0) + ")";
+    }
+    if (p.IsInteger()) {
+        return At(base, kAtom) + std::string("^") + p.ToString();
+    }
+    return At(base, kAtom) + std::string("^(") + p.ToString() + ")";
+}
+
 Printed PrintProduct(Expr e) {
-    Fraction f = Split(e);
-    const bool negative = f.coefficient.IsNegative();
-    const Rational c = negative ? Negate(f.coefficient) : f.coefficient;
+    const ProductLayout layout = LayOutProduct(e);
+    const bool negative = layout.coefficient.IsNegative();
+    const Rational c = negative ? Negate(layout.coefficient) : layout.coefficient;
     std::vector<std::string> num;
-    if (c.num() != 1 || f.num.empty()) {
+    if (c.num() != 1 || layout.numerator.empty()) {
         num.push_back(std::to_string(c.num()));
     }
-    num.insert(num.end(), f.num.begin(), f.num.end());
+    for (Expr x : layout.numerator) {
+        num.push_back(At(x, x->IsLiteral() ? kAtom : kProduct));
+    }
     std::vector<std::string> den;
     if (c.den() != 1) {
         den.push_back(std::to_string(c.den()));
     }
-    den.insert(den.end(), f.den.begin(), f.den.end());
+    for (const auto& [base, power] : layout.denominator) {
+        den.push_back(DenominatorFactor(base, power));
+    }
     std::string s = Join(num);
     if (!den.empty()) {
         s += std::string(" / ")
@@ -113,24 +81,8 @@ Printed PrintProduct(Expr e) {
     return {s, kProduct};
 }
 
-// Terms print in canonical order, except that negated terms go after the others, so that
-// v1 - v0 does not print as -v0 + v1.
 Printed PrintSum(Expr e) {
-    std::vector<Printed> positive;
-    std::vector<Printed> negative;
-    for (Expr t : e->operands()) {
-        Printed term = Print(t);
-        (term.prec == kUnary && term.text.starts_with("-") ? negative : positive).push_back(term);
-    }
-    std::string s;
-    for (const Printed& term : positive) {
-        const std::string text = term.prec <= kSum ? "(" + term.text + ")" : term.text;
-        s += s.empty() ? text : " + " + text;
-    }
-    for (const Printed& term : negative) {
-        s += s.empty() ? term.text : " - " + term.text.substr(1);
-    }
-    return {s, kSum};
+    return JoinSum(e, Print, [](const std::string& t) { return "(" + t + ")"; });
 }
 
 Printed PrintBinary(Expr e, const char* op, int prec) {
