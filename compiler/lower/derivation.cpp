@@ -18,17 +18,9 @@ symbolic::Result<symbolic::PdfForm> PdfWithInverse(Expr output, Expr point,
     if (!density) {
         return density.error();
     }
-    symbolic::Context& ctx = output->context();
-    symbolic::Replacements atPreimage;
-    for (size_t j = 0; j < inverse.size(); ++j) {
-        atPreimage.emplace(ctx.Uniform(int(j)), inverse[j]);
-    }
-    const symbolic::Preimage preimage{inverse};
-    const Expr value = symbolic::Simplify(symbolic::Substitute(density->factor, atPreimage)
-                                          * density->pointFactor);
-    const Expr pdf = symbolic::Simplify(
-        symbolic::Select(symbolic::ForwardGuard(output, point, preimage), value, ctx.Literal(0)));
-    return symbolic::PdfForm{pdf, *density, symbolic::Inverse{{preimage}, {"user-supplied"}}};
+    return symbolic::AssemblePdf(
+        output, point, *density,
+        symbolic::Inverse{{symbolic::Preimage{inverse}}, {"user-supplied"}});
 }
 
 std::optional<RoundTripFailure> VerifyInverse(const LoweredStrategy& strategy, Expr point,

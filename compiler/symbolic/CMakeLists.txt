@@ -24,6 +24,7 @@ aether_add_library(aether_symbolic
         simplify_piecewise.cpp
         simplify_logic.cpp
         simplify_vector.cpp
+        simplify_accuracy.cpp
         cost.cpp
         rational_function.cpp
         jacobian.cpp
@@ -43,6 +44,7 @@ aether_add_unit_tests(aether_symbolic_tests
         evaluate_test.cpp
         derivative_test.cpp
         simplify_test.cpp
+        simplify_accuracy_test.cpp
         simplify_fuzz_test.cpp
         density_test.cpp
         invert_test.cpp

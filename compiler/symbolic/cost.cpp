@@ -62,6 +62,8 @@ int NodeCost(Expr e) {
     }
     case NodeKind::Exp:
     case NodeKind::Log:
+    case NodeKind::Expm1:
+    case NodeKind::Log1p:
     case NodeKind::Sin:
     case NodeKind::Cos:
         return 20;

@@ -93,6 +93,10 @@ private:
             return Chain(e, op(0));
         case NodeKind::Log:
             return Chain(Pow(op(0), Rational(-1)), op(0));
+        case NodeKind::Expm1:
+            return Chain(Exp(op(0)), op(0));
+        case NodeKind::Log1p:
+            return Chain(Pow(1 + op(0), Rational(-1)), op(0));
         case NodeKind::Sin:
             return Chain(Cos(op(0)), op(0));
         case NodeKind::Cos:

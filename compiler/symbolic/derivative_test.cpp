@@ -49,6 +49,8 @@ TEST_CASE("derivatives match central finite differences at 100 random points", "
          [](Context& c) { return Pow(c.Uniform(0) + 1, c.Uniform(1) * c.Uniform(0)); }},
         {"sqrt", [](Context& c) { return Sqrt(1 - c.Uniform(0) * c.Uniform(1)); }},
         {"exp log", [](Context& c) { return Exp(c.Uniform(0) * Log(c.Uniform(1))); }},
+        {"expm1 log1p",
+         [](Context& c) { return Expm1(c.Uniform(0) * Log1p(c.Uniform(1) - c.Uniform(0) / 2)); }},
         {"sin cos",
          [](Context& c) {
              return Sin(2 * c.Pi() * c.Uniform(1)) * Cos(c.Uniform(0) * c.Uniform(1));

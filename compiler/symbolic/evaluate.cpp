@@ -105,6 +105,10 @@ private:
             return Real(std::exp(op(0)));
         case NodeKind::Log:
             return Real(std::log(op(0)));
+        case NodeKind::Expm1:
+            return Real(std::expm1(op(0)));
+        case NodeKind::Log1p:
+            return Real(std::log1p(op(0)));
         case NodeKind::Sin:
             return Real(std::sin(op(0)));
         case NodeKind::Cos:

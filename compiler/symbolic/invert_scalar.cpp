@@ -163,6 +163,10 @@ private:
             return solveAll(lhs->operand(0), {Log(rhs)});
         case NodeKind::Log:
             return solveAll(lhs->operand(0), {Exp(rhs)});
+        case NodeKind::Expm1:
+            return solveAll(lhs->operand(0), {Log1p(rhs)});
+        case NodeKind::Log1p:
+            return solveAll(lhs->operand(0), {Expm1(rhs)});
         case NodeKind::Sin: {
             std::vector<Expr> r = Periodic(Asin(rhs), 2 * ctx_.Pi());
             std::vector<Expr> mirrored = Periodic(ctx_.Pi() - Asin(rhs), 2 * ctx_.Pi());

@@ -113,6 +113,13 @@ TEST_CASE("the cosine density is exactly 0 below the hemisphere", "[symbolic][in
     CHECK(EvaluateScalar(pdf->pdf, b) == 0.0);
 }
 
+TEST_CASE("single-unknown peeling through expm1 and log1p", "[symbolic][invert]") {
+    Context ctx;
+    // The forms the accuracy rewrites produce must invert too: a user's map may contain them.
+    CheckRoundTrip(MakeVector({Log1p(ctx.Uniform(0)), Expm1(ctx.Uniform(1) / 2) + 1}),
+                   ctx.Parameter("x", Shape::Vector(2)), {}, {}, {"single-unknown"});
+}
+
 TEST_CASE("inverting the uniform sphere", "[symbolic][invert]") {
     Context ctx;
     Expr z = 1 - 2 * ctx.Uniform(0);

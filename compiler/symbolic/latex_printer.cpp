@@ -140,6 +140,10 @@ Printed Print(Expr e) {
         return {"e^{" + At(e->operand(0), 0) + "}", kPower};
     case NodeKind::Log:
         return {Function("\\log", e), kAtom};
+    case NodeKind::Expm1:
+        return {"\\left(e^{" + At(e->operand(0), 0) + "} - 1\\right)", kAtom};
+    case NodeKind::Log1p:
+        return {"\\log\\left(1 + " + At(e->operand(0), 0) + "\\right)", kAtom};
     case NodeKind::Sin:
         return {Function("\\sin", e), kAtom};
     case NodeKind::Cos:

@@ -22,6 +22,10 @@ Expr Rebuild(Expr e, std::vector<Expr> ops) {
         return Exp(ops[0]);
     case NodeKind::Log:
         return Log(ops[0]);
+    case NodeKind::Expm1:
+        return Expm1(ops[0]);
+    case NodeKind::Log1p:
+        return Log1p(ops[0]);
     case NodeKind::Sin:
         return Sin(ops[0]);
     case NodeKind::Cos:

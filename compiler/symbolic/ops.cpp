@@ -104,6 +104,12 @@ Expr Sqrt(Expr a) {
 Expr Exp(Expr a) {
     return Unary(NodeKind::Exp, a);
 }
+Expr Expm1(Expr a) {
+    return Unary(NodeKind::Expm1, a);
+}
+Expr Log1p(Expr a) {
+    return Unary(NodeKind::Log1p, a);
+}
 Expr Log(Expr a) {
     return Unary(NodeKind::Log, a);
 }

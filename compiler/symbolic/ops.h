@@ -23,6 +23,8 @@ Expr Pow(Expr base, const Rational& exponent);
 Expr Sqrt(Expr a);
 Expr Exp(Expr a);
 Expr Log(Expr a);
+Expr Expm1(Expr a);
+Expr Log1p(Expr a);
 Expr Sin(Expr a);
 Expr Cos(Expr a);
 Expr Tan(Expr a);

@@ -45,14 +45,26 @@ Result<PdfForm> DerivePdf(Expr output, Expr point) {
     if (!inverse) {
         return inverse.error();
     }
+    return AssemblePdf(output, point, *density, *inverse);
+}
+
+PdfForm AssemblePdf(Expr output, Expr point, const Density& density, const Inverse& inverse) {
     Context& ctx = output->context();
+    PdfForm form{Expr(), density, inverse, {}};
     std::vector<Expr> terms;
-    for (const Preimage& p : inverse->preimages) {
-        Expr value = Substitute(density->factor, Binding(ctx, p)) * density->pointFactor;
-        terms.push_back(Select(ForwardGuard(output, point, p), Simplify(value), ctx.Literal(0)));
+    for (const Preimage& p : inverse.preimages) {
+        Expr value = Simplify(Substitute(density.factor, Binding(ctx, p)) * density.pointFactor);
+        terms.push_back(Select(ForwardGuard(output, point, p), value, ctx.Literal(0)));
+        form.densities.push_back(RewriteForAccuracy(value));
     }
-    Expr pdf = terms.empty() ? ctx.Literal(0) : Simplify(Add(terms));
-    return PdfForm{pdf, *density, *inverse};
+    form.pdf = RewriteForAccuracy(terms.empty() ? ctx.Literal(0) : Simplify(Add(terms)));
+    form.density.atSample = RewriteForAccuracy(density.atSample);
+    for (Preimage& p : form.inverse.preimages) {
+        for (Expr& u : p.u) {
+            u = RewriteForAccuracy(u);
+        }
+    }
+    return form;
 }
 
 } // namespace aether::symbolic

@@ -10,10 +10,15 @@
 
 namespace aether::symbolic {
 
+// The forms code is generated from: after simplification, each is rewritten for accuracy
+// (RewriteForAccuracy), so that 1 - exp(t) near t = 0 is -expm1(t), and so on.
 struct PdfForm {
     Expr pdf; // in the point parameter and the strategy's parameters
     Density density;
     Inverse inverse;
+    // densities[k]: the density at preimage k, in the point (factor at u_k times pointFactor),
+    // unguarded; pdf is the sum of these under their forward guards.
+    std::vector<Expr> densities;
 };
 
 // 0 <= u_j < 1 for every j, and |f(u) - x|^2 <= tol^2 (1 + |x|^2) with tol = 1e-7: far above
@@ -22,5 +27,8 @@ struct PdfForm {
 Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage);
 
 Result<PdfForm> DerivePdf(Expr output, Expr point);
+
+// The pdf from a density and an inverse found elsewhere (a user-supplied inverse).
+PdfForm AssemblePdf(Expr output, Expr point, const Density& density, const Inverse& inverse);
 
 } // namespace aether::symbolic

@@ -125,6 +125,10 @@ Printed Print(Expr e) {
         return {Call("exp", e), kAtom};
     case NodeKind::Log:
         return {Call("log", e), kAtom};
+    case NodeKind::Expm1:
+        return {Call("expm1", e), kAtom};
+    case NodeKind::Log1p:
+        return {Call("log1p", e), kAtom};
     case NodeKind::Sin:
         return {Call("sin", e), kAtom};
     case NodeKind::Cos:

@@ -114,6 +114,10 @@ Interval RangeAnalysis::Compute(Expr e) {
         return Monotone(op(0), [](double x) { return std::exp(x); });
     case NodeKind::Log:
         return op(0).lo > 0 ? Monotone(op(0), [](double x) { return std::log(x); }) : kAll;
+    case NodeKind::Expm1:
+        return Monotone(op(0), [](double x) { return std::expm1(x); });
+    case NodeKind::Log1p:
+        return op(0).lo > -1 ? Monotone(op(0), [](double x) { return std::log1p(x); }) : kAll;
     case NodeKind::Sin:
     case NodeKind::Cos:
         return {-1, 1};

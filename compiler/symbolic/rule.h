@@ -102,4 +102,9 @@ const RuleTable& VectorRules();
 // The table that applies to nodes of `kind` (empty for leaves).
 const RuleTable& RulesFor(NodeKind kind);
 
+// The accuracy rewrites (simplify_accuracy.cpp), by node kind.
+const RuleTable& AddAccuracyRules();
+const RuleTable& LogAccuracyRules();
+const RuleTable& AccuracyRulesFor(NodeKind kind);
+
 } // namespace aether::symbolic

@@ -14,9 +14,14 @@ namespace {
 // into an error naming the rules instead of a hang.
 constexpr int kMaxRewriteDepth = 400;
 
+using TableSelector = const RuleTable& (*)(NodeKind);
+
+// Applies the tables that `rules` selects, bottom-up, to a fixed point. With `shared`, results
+// are also remembered in the Context, so later runs over the same nodes are lookups.
 class Simplifier {
 public:
-    explicit Simplifier(const SimplifyOptions& options) : options_(options) {}
+    Simplifier(const SimplifyOptions& options, TableSelector rules, bool shared)
+        : options_(options), rules_(rules), shared_(shared) {}
 
     Expr Run(Expr e) {
         if (auto it = memo_.find(e.get()); it != memo_.end()) {
@@ -24,7 +29,7 @@ public:
         }
         // A trace must see every rule fire, so a traced run computes everything afresh.
         std::unordered_map<const Node*, Expr>& known = e->context().SimplifiedForms();
-        if (!options_.trace) {
+        if (shared_ && !options_.trace) {
             if (auto it = known.find(e.get()); it != known.end()) {
                 return it->second;
             }
@@ -39,8 +44,10 @@ public:
         Expr result = rebuilt == e ? ApplyRules(e) : Run(rebuilt);
         memo_.emplace(e.get(), result);
         memo_.emplace(result.get(), result);
-        known.emplace(e.get(), result);
-        known.emplace(result.get(), result);
+        if (shared_) {
+            known.emplace(e.get(), result);
+            known.emplace(result.get(), result);
+        }
         return result;
     }
 
@@ -48,7 +55,7 @@ private:
     // The first rule of e's table that matches; e itself when none does.
     Expr ApplyRules(Expr e) {
         Context& ctx = e->context();
-        for (const Rule& rule : RulesFor(e->kind())) {
+        for (const Rule& rule : rules_(e->kind())) {
             PatternBindings b;
             Expr replacement;
             const bool top = e->Is(NodeKind::Add) || e->Is(NodeKind::Mul);
@@ -85,6 +92,8 @@ private:
     }
 
     const SimplifyOptions& options_;
+    TableSelector rules_;
+    bool shared_;
     RangeAnalysis ranges_;
     std::unordered_map<const Node*, Expr> memo_;
     int depth_ = 0;
@@ -112,6 +121,8 @@ const RuleTable& RulesFor(NodeKind kind) {
         return PowRules();
     case NodeKind::Exp:
     case NodeKind::Log:
+    case NodeKind::Expm1:
+    case NodeKind::Log1p:
         return ExpLogRules();
     case NodeKind::Sin:
     case NodeKind::Cos:
@@ -153,8 +164,24 @@ const RuleTable& RulesFor(NodeKind kind) {
     return none;
 }
 
+const RuleTable& AccuracyRulesFor(NodeKind kind) {
+    static const RuleTable none;
+    switch (kind) {
+    case NodeKind::Add:
+        return AddAccuracyRules();
+    case NodeKind::Log:
+        return LogAccuracyRules();
+    default:
+        return none;
+    }
+}
+
 Expr Simplify(Expr e, const SimplifyOptions& options) {
-    return Simplifier(options).Run(e);
+    return Simplifier(options, RulesFor, true).Run(e);
+}
+
+Expr RewriteForAccuracy(Expr e, const SimplifyOptions& options) {
+    return Simplifier(options, AccuracyRulesFor, false).Run(e);
 }
 
 } // namespace aether::symbolic

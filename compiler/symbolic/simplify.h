@@ -18,4 +18,10 @@ struct SimplifyOptions {
 
 Expr Simplify(Expr e, const SimplifyOptions& options = {});
 
+// Rewrites a simplified expression into forms that round less where its terms cancel:
+// 1 - exp(x) as -expm1(x), log(1 + x) as log1p(x), 1 - x^2 as (1 - x)(1 + x), and so on
+// (simplify_accuracy.cpp). The result is for evaluation, not for further simplification: the
+// simplifier's tables would undo some of these forms, so this runs last.
+Expr RewriteForAccuracy(Expr e, const SimplifyOptions& options = {});
+
 } // namespace aether::symbolic

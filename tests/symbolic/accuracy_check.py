@@ -34,19 +34,11 @@ HEMISPHERE = ["cosine", "uniform_hemisphere", "phong_1", "phong_2", "phong_4", "
 STRATEGIES = HEMISPHERE + ["uniform_sphere", "cone", "unit_disk", "sphere_phi_theta",
                            "beckmann_normal", "ggx_normal"]
 
-# (strategy, point, precision): inverses that cancel catastrophically near u = 0 until the
-# simplifier has expm1 (Beckmann: u = 1 - exp(t)) and the 1 - 1/(1 + t) = t / (1 + t),
-# 1/z^2 - 1 = (1 - z)(1 + z) / z^2 rewrites (GGX), and one input that float rounds onto the
-# pole of the (phi, theta) sphere (z = -1), where the exact density is infinite.
-KNOWN_LOSSES = {
-    ("beckmann_normal", "u = (1e-12, 0.3)", "double"),
-    ("beckmann_normal", "u = (1e-07, 0.3)", "double"),
-    ("beckmann_normal", "u = (0.9999999, 0.3)", "float"),
-    ("ggx_normal", "u = (1e-12, 0.3)", "double"),
-    ("ggx_normal", "u = (1e-07, 0.3)", "double"),
-    ("ggx_normal", "u = (0.9999999, 0.3)", "float"),
-    ("sphere_phi_theta", "u = (0.9999999, 0.3)", "float"),
-}
+# (strategy, point, precision) entries for losses not fixed yet. None are known: the
+# simplifier's accuracy rewrites (expm1, x / (1 + x), (1 - z)(1 + z)) removed the
+# cancellations of the Beckmann and GGX inverses near u = 0, and densities are evaluated in
+# the point (not through the rounded preimage, whose 1 - u loses every bit near u = 1).
+KNOWN_LOSSES = set()
 
 
 def mpsqrt(v):
@@ -57,6 +49,7 @@ NAMESPACE = {
     "pi": mpmath.pi, "sqrt": mpsqrt, "exp": mpmath.exp, "log": mpmath.log, "sin": mpmath.sin,
     "cos": mpmath.cos, "tan": mpmath.tan, "asin": mpmath.asin, "acos": mpmath.acos,
     "atan": mpmath.atan, "atan2": mpmath.atan2, "abs": abs, "min": min, "max": max,
+    "expm1": mpmath.expm1, "log1p": mpmath.log1p,
 }
 
 
@@ -128,11 +121,15 @@ def main():
     seen_losses = set()
     for name in STRATEGIES:
         exprs = run(tool, [f"exprs {name}\n"])
-        density = compile_expr(exprs[1].split(" ", 1)[1])
+        density = {}
         inverse = {}
-        for line in exprs[2:-1]:
-            _, k, j, text = line.split(" ", 3)
-            inverse.setdefault(int(k), {})[int(j)] = compile_expr(text)
+        for line in exprs[1:-1]:
+            if line.startswith("density "):
+                _, k, text = line.split(" ", 2)
+                density[int(k)] = compile_expr(text)
+            else:
+                _, k, j, text = line.split(" ", 3)
+                inverse.setdefault(int(k), {})[int(j)] = compile_expr(text)
         points = points_for(name, tool)
         out = run(tool, [f"point {name} " + " ".join(repr(c) for c in x) + "\n" for _, x in points])
         worst[name] = [0.0, 0.0]
@@ -152,7 +149,7 @@ def main():
             ):
                 xm = [mpmath.mpf(c) for c in xs]
                 u_true = [evaluate(inverse[k][j], xm, [], parameters) for j in range(n)]
-                p_true = evaluate(density, xm, u_true, parameters)
+                p_true = evaluate(density[k], xm, [], parameters)
                 errors = [bits(r, t, fmt) for r, t in zip(us, u_true)]
                 # In double the pdf column is the guarded sum, which is the density here.
                 errors.append(bits(density_result, p_true, fmt))

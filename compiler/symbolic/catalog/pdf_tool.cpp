@@ -3,10 +3,10 @@
 //
 //   sample NAME u0 u1     ->  x... pdf(x) density(u)   (x = f(u), pdf by DerivePdf, double)
 //   point NAME x...       ->  k pdf pdf_float u... u_float...   (k: the preimage that passes
-//                             the forward guard; the float columns evaluate density and inverse
-//                             in single precision at x rounded to float), or "none"
-//   exprs NAME            ->  the density (factor * pointFactor) and each preimage's u_j, one
-//                             per line as "density TEXT" and "u K J TEXT", then "end"
+//                             the forward guard; the float columns evaluate its density and
+//                             inverse in single precision at x rounded to float), or "none"
+//   exprs NAME            ->  each preimage's density (in the point) and u_j, one per line as
+//                             "density K TEXT" and "u K J TEXT", then "end"
 //
 // Every number is printed with 17 significant digits, so the double values round-trip.
 #include "symbolic/catalog/strategies.h"
@@ -103,23 +103,23 @@ int main() {
             for (Expr u : p.u) {
                 at.uniforms.push_back(EvaluateScalar(u, b));
             }
-            Expr density = d.form.density.factor * d.form.density.pointFactor;
+            Expr density = d.form.densities[k];
             Print(EvaluateScalar(d.form.pdf, b));
-            Bindings atFloat = b;
+            std::vector<double> uFloat;
             for (Expr u : p.u) {
-                atFloat.uniforms.push_back(static_cast<double>(EvaluateScalarFloat(u, b)));
+                uFloat.push_back(static_cast<double>(EvaluateScalarFloat(u, b)));
             }
-            Print(static_cast<double>(EvaluateScalarFloat(density, atFloat)));
+            Print(static_cast<double>(EvaluateScalarFloat(density, b)));
             for (double u : at.uniforms) {
                 Print(u);
             }
-            for (double u : atFloat.uniforms) {
+            for (double u : uFloat) {
                 Print(u);
             }
         } else if (command == "exprs") {
-            std::printf("\ndensity %s\n",
-                        ToString(d.form.density.factor * d.form.density.pointFactor).c_str());
+            std::printf("\n");
             for (std::size_t k = 0; k < d.form.inverse.preimages.size(); ++k) {
+                std::printf("density %zu %s\n", k, ToString(d.form.densities[k]).c_str());
                 const Preimage& p = d.form.inverse.preimages[k];
                 for (std::size_t j = 0; j < p.u.size(); ++j) {
                     std::printf("u %zu %zu %s\n", k, j, ToString(p.u[j]).c_str());

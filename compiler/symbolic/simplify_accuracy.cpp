@@ -1,0 +1,56 @@
+// Accuracy rewrites: equal in real arithmetic, and each removes a subtraction that cancels
+// catastrophically somewhere in the domain of a sampling strategy (u near 0 or 1, directions
+// near the pole). They trade an operation or two for bits, so they are not simplifications;
+// RewriteForAccuracy applies them once the simplifier is done.
+#include "symbolic/ops.h"
+#include "symbolic/rule.h"
+
+namespace aether::symbolic {
+namespace {
+
+bool NotLiteral(const RuleInput& in) {
+    return !in[kX]->IsLiteral();
+}
+
+} // namespace
+
+const RuleTable& AddAccuracyRules() {
+    static Wilds p;
+    using enum FloatSafety;
+    static const RuleTable table = {
+        // exp(x) - 1 loses every bit as x -> 0 (exp(x) rounds to 1); expm1 is accurate there
+        // and agrees elsewhere within an ulp (C99 7.12.6.3).
+        Rewrite("exp-minus-one", Exp(p.x) + p.Lit(-1), Expm1(p.x), Rounding),
+        Rewrite("one-minus-exp", p.Lit(1) + p.Lit(-1) * Exp(p.x), p.Lit(-1) * Expm1(p.x), Rounding),
+        // 1 - 1/(1 + x) = x/(1 + x): the left side cancels as x -> 0 (GGX's u = 1 - cos^2
+        // form); the right side has one rounding per operation and no cancellation.
+        Rewrite("one-minus-reciprocal", p.Lit(1) + p.Lit(-1) * Pow(p.Lit(1) + p.x, p.Lit(-1)),
+                p.x * Pow(p.Lit(1) + p.x, p.Lit(-1)), Rounding),
+        // 1 - x^2 = (1 - x)(1 + x): for x in [1/2, 2], 1 - x is exact (Sterbenz), so the
+        // product has two roundings where x^2 - 1 cancels (sin from cos near the pole).
+        Rewrite("difference-of-squares", p.Lit(1) + p.Lit(-1) * Pow(p.x, p.Lit(2)),
+                (p.Lit(1) - p.x) * (p.Lit(1) + p.x), Rounding)
+            .When(NotLiteral),
+        // x^-2 - 1 = (1 - x)(1 + x) x^-2 and its negation likewise (tan^2 from cos near the
+        // pole, Beckmann and GGX).
+        Rewrite("one-minus-inverse-square", p.Lit(1) + p.Lit(-1) * Pow(p.x, p.Lit(-2)),
+                p.Lit(-1) * (p.Lit(1) - p.x) * (p.Lit(1) + p.x) * Pow(p.x, p.Lit(-2)), Rounding)
+            .When(NotLiteral),
+        Rewrite("inverse-square-minus-one", Pow(p.x, p.Lit(-2)) + p.Lit(-1),
+                (p.Lit(1) - p.x) * (p.Lit(1) + p.x) * Pow(p.x, p.Lit(-2)), Rounding)
+            .When(NotLiteral),
+    };
+    return table;
+}
+
+const RuleTable& LogAccuracyRules() {
+    static Wilds p;
+    using enum FloatSafety;
+    static const RuleTable table = {
+        // log(1 + x) loses the bits of x that 1 + x rounds away; log1p keeps them.
+        Rewrite("log-one-plus", Log(p.Lit(1) + p.x), Log1p(p.x), Rounding).When(NotLiteral),
+    };
+    return table;
+}
+
+} // namespace aether::symbolic
