@@ -25,6 +25,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(AetherDependencies)
 include(AetherTargets)
+include(AetherCompile)
 
 configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/aether/version.h @ONLY)
 add_library(aether_version INTERFACE)

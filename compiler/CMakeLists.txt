@@ -4,9 +4,10 @@ add_subdirectory(frontend)
 add_subdirectory(sema)
 add_subdirectory(symbolic)
 add_subdirectory(lower)
+add_subdirectory(codegen/cpp)
 add_subdirectory(codegen/llvm)
 
 add_library(aether_compiler INTERFACE)
-target_link_libraries(aether_compiler INTERFACE aether_frontend aether_sema aether_symbolic aether_lower aether_codegen_llvm)
+target_link_libraries(aether_compiler INTERFACE aether_frontend aether_sema aether_symbolic aether_lower aether_codegen_cpp aether_codegen_llvm)
 
 add_subdirectory(driver)

@@ -28,3 +28,17 @@ set_tests_properties(stdlib.check PROPERTIES FAIL_REGULAR_EXPRESSION "warning:")
 add_subdirectory(bsdf)
 add_subdirectory(endpoints)
 add_subdirectory(symbolic)
+add_subdirectory(stats)
+
+# aeth_add_library in a project of its own: builds, no-op rebuild, an edited import rebuilds.
+add_test(NAME cmake.aeth_add_library
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake/aeth_add_library.sh ${CMAKE_COMMAND}
+            $<TARGET_FILE:aethc> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/aeth_add_library)
+
+# The generated C++ of the whole standard library compiles warning-free with g++ and clang.
+find_program(AETHER_TEST_GXX NAMES g++-12 g++ REQUIRED)
+find_program(AETHER_TEST_CLANGXX NAMES clang++-19 clang++ REQUIRED)
+add_test(NAME codegen.generated_code_compiles
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake/generated_code_compiles.sh $<TARGET_FILE:aethc>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated_code
+            ${AETHER_TEST_GXX} ${AETHER_TEST_CLANGXX})

@@ -7,12 +7,15 @@ aether_add_library(aether_driver
         not_implemented.cpp
         check_command.cpp
         compile_command.cpp
+        strategy_derivation.cpp
+        output_file.cpp
         explain_command.cpp
         render_command.cpp
     DEPENDS
         aether_frontend
         aether_sema
         aether_lower
+        aether_codegen_cpp
         aether_codegen_llvm
         aether_version
         CLI11::CLI11)

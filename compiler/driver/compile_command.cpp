@@ -1,14 +1,28 @@
+#include "codegen/cpp/cpp_emitter.h"
 #include "driver/command.h"
+#include "driver/module_search_path.h"
+#include "driver/output_file.h"
+#include "driver/strategy_derivation.h"
+#include "driver/terminal.h"
+#include "frontend/diagnostic_printer.h"
+#include "sema/check.h"
+#include "sema/module_loader.h"
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
+#include <map>
 #include <memory>
+#include <ostream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace aether::driver {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 struct CompileOptions {
     std::vector<std::string> files;
@@ -16,8 +30,157 @@ struct CompileOptions {
     std::string outputDir;
     std::string emit = "cpp";
     std::string precision = "f32";
+    std::string cppNamespace;
+    std::string depfile;
     int optLevel = 2;
 };
+
+// A C++ identifier from a file stem: letters, digits and '_', not starting with a digit.
+std::string Identifier(const std::string& stem) {
+    std::string s;
+    for (const char c : stem) {
+        s += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    }
+    return s.empty() || std::isdigit(static_cast<unsigned char>(s[0])) ? "m_" + s : s;
+}
+
+// The signature as written: the strategy's source text up to its body.
+std::string Declaration(const frontend::StrategyItem& s, const frontend::SourceFile& file) {
+    const std::string_view text =
+        file.Text().substr(s.range.begin.offset, s.body->range.begin.offset - s.range.begin.offset);
+    std::string d;
+    for (const char c : text) {
+        if (c == '\n' || c == '\r' || c == '\t') {
+            d += ' ';
+        } else {
+            d += c;
+        }
+    }
+    while (!d.empty() && d.back() == ' ') {
+        d.pop_back();
+    }
+    return d;
+}
+
+// Make syntax: "target target: prerequisite ...", spaces escaped.
+std::string Depfile(const std::vector<std::string>& targets, const sema::Program& program) {
+    const auto escape = [](const std::string& path) {
+        std::string s;
+        for (const char c : path) {
+            s += c == ' ' ? std::string("\\ ") : std::string(1, c);
+        }
+        return s;
+    };
+    std::string d;
+    for (const std::string& t : targets) {
+        d += (d.empty() ? "" : " ") + escape(t);
+    }
+    d += ":";
+    for (const auto& m : program.modules) {
+        d += " \\\n  " + escape(m->file->Name());
+    }
+    return d + "\n";
+}
+
+ExitCode RunCompile(const CompileOptions& opts, std::ostream& err) {
+    frontend::SourceManager sources;
+    frontend::DiagnosticEngine diags;
+    auto finish = [&](ExitCode code) {
+        frontend::PrintText(diags.Diagnostics(), sources, {UseColorOnStderr()}, err);
+        return code;
+    };
+    if (opts.emit == "llvm") {
+        finish(ExitCode::Success);
+        return NotImplemented("compile --emit llvm", err);
+    }
+    const sema::LoadOptions load{ModuleSearchPath(opts.includeDirs), {}, true};
+    const sema::Program program = sema::LoadProgram(opts.files, load, sources, diags);
+    sema::CheckProgram(program, diags);
+    if (diags.ErrorCount() > 0) {
+        return finish(ExitCode::UserError);
+    }
+    const codegen::cpp::Precision precision =
+        opts.precision == "f64" ? codegen::cpp::Precision::F64 : codegen::cpp::Precision::F32;
+    const symbolic::GuardTolerance tolerance = precision == codegen::cpp::Precision::F64
+                                                   ? symbolic::GuardTolerance::Double()
+                                                   : symbolic::GuardTolerance::Float();
+    symbolic::Context ctx;
+    lower::SourceMap map;
+    std::vector<codegen::cpp::ModuleKernels> modules;
+    std::map<std::string, std::string> stems; // generated file stem -> its module
+    for (std::size_t i = 0; i < program.rootCount; ++i) {
+        const sema::LoadedModule& module = *program.modules[i];
+        const std::string stem = fs::path(module.file->Name()).stem().string();
+        if (auto [it, fresh] = stems.emplace(stem, module.file->Name()); !fresh) {
+            diags.ReportGlobal(frontend::DiagnosticKind::OutputNameClash,
+                               "'" + module.file->Name() + "' and '" + it->second
+                                   + "' would both generate " + stem + ".h and " + stem + ".cpp");
+            continue;
+        }
+        codegen::cpp::ModuleKernels kernels;
+        kernels.source = module.file->Name();
+        kernels.fileStem = stem;
+        kernels.cppNamespace =
+            opts.cppNamespace.empty() ? "aeth::" + Identifier(stem) : opts.cppNamespace;
+        for (const auto& item : module.ast.items) {
+            const auto* strategy = item->As<frontend::StrategyItem>();
+            if (!strategy) {
+                continue;
+            }
+            auto derived = DeriveStrategy(*strategy, module, ctx, map, diags, tolerance);
+            if (!derived) {
+                continue;
+            }
+            const auto at = module.file->Position(strategy->range.begin.offset);
+            codegen::cpp::StrategyKernel k;
+            k.name = strategy->name.name;
+            k.location =
+                fs::path(module.file->Name()).filename().string() + ":" + std::to_string(at.line);
+            k.declaration = Declaration(*strategy, *module.file);
+            k.uniformCount = derived->lowered.uniformCount;
+            k.parameters = derived->lowered.parameters;
+            k.output = derived->lowered.output;
+            k.point = derived->point;
+            k.form = derived->form;
+            k.oneToOne = derived->oneToOne;
+            kernels.strategies.push_back(std::move(k));
+        }
+        modules.push_back(std::move(kernels));
+    }
+    if (diags.ErrorCount() > 0) {
+        return finish(ExitCode::UserError);
+    }
+    std::error_code ec;
+    fs::create_directories(opts.outputDir, ec);
+    if (ec) {
+        diags.ReportGlobal(frontend::DiagnosticKind::CannotWriteFile,
+                           "cannot create output directory '" + opts.outputDir
+                               + "': " + ec.message());
+        return finish(ExitCode::UserError);
+    }
+    std::vector<std::string> written;
+    for (const codegen::cpp::ModuleKernels& m : modules) {
+        const codegen::cpp::CppFiles files = codegen::cpp::EmitCpp(m, precision);
+        for (const auto& [name, content] :
+             {std::pair{m.fileStem + ".h", &files.header}, {m.fileStem + ".cpp", &files.source}}) {
+            const std::string path = (fs::path(opts.outputDir) / name).string();
+            if (const auto failure = WriteFileAtomically(path, *content)) {
+                diags.ReportGlobal(frontend::DiagnosticKind::CannotWriteFile,
+                                   "cannot write '" + path + "': " + *failure);
+                return finish(ExitCode::UserError);
+            }
+            written.push_back(path);
+        }
+    }
+    if (!opts.depfile.empty()) {
+        if (const auto failure = WriteFileAtomically(opts.depfile, Depfile(written, program))) {
+            diags.ReportGlobal(frontend::DiagnosticKind::CannotWriteFile,
+                               "cannot write '" + opts.depfile + "': " + *failure);
+            return finish(ExitCode::UserError);
+        }
+    }
+    return finish(ExitCode::Success);
+}
 
 } // namespace
 
@@ -35,11 +198,16 @@ Subcommand AddCompileCommand(CLI::App& aethc) {
     cmd->add_option("--precision", opts->precision, "Floating-point precision of generated code")
         ->check(CLI::IsMember({"f32", "f64"}))
         ->capture_default_str();
+    cmd->add_option("--namespace", opts->cppNamespace,
+                    "C++ namespace of the generated code (default: aeth::<file name>)")
+        ->type_name("NS");
+    cmd->add_option("--depfile", opts->depfile,
+                    "Also write the .aeth files the output depends on, in Makefile syntax")
+        ->type_name("FILE");
     cmd->add_option("-O", opts->optLevel, "Optimization level (-O0, -O1, -O2)")
         ->check(CLI::Range(0, 2))
         ->capture_default_str();
-    return {cmd,
-            [opts](std::ostream&, std::ostream& err) { return NotImplemented("compile", err); }};
+    return {cmd, [opts](std::ostream&, std::ostream& err) { return RunCompile(*opts, err); }};
 }
 
 } // namespace aether::driver

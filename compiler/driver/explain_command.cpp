@@ -1,9 +1,9 @@
 #include "driver/command.h"
 #include "driver/module_search_path.h"
+#include "driver/strategy_derivation.h"
 #include "driver/terminal.h"
 #include "frontend/diagnostic_printer.h"
 #include "frontend/json_writer.h"
-#include "lower/derivation.h"
 #include "lower/strategy_lowering.h"
 #include "sema/check.h"
 #include "sema/module_loader.h"
@@ -180,31 +180,6 @@ void PrintJson(const Explanation& e, std::ostream& out) {
     out << "}\n";
 }
 
-std::string Tuple(const std::vector<double>& values) {
-    std::string s = "(";
-    for (size_t i = 0; i < values.size(); ++i) {
-        char buffer[32];
-        std::snprintf(buffer, sizeof buffer, "%.6g", values[i]);
-        s += (i ? ", " : "") + std::string(buffer);
-    }
-    return s + ")";
-}
-
-// The name of the query point: x, unless a parameter of the strategy is called x.
-std::string PointName(const frontend::StrategyItem& s) {
-    std::string name = "x";
-    for (bool clash = true; clash;) {
-        clash = false;
-        for (const frontend::Parameter& p : s.signature.parameters) {
-            if (p.name.name == name) {
-                name += "_";
-                clash = true;
-            }
-        }
-    }
-    return name;
-}
-
 ExitCode RunExplain(const ExplainOptions& opts, std::ostream& out, std::ostream& err) {
     frontend::SourceManager sources;
     frontend::DiagnosticEngine diags;
@@ -238,45 +213,13 @@ ExitCode RunExplain(const ExplainOptions& opts, std::ostream& out, std::ostream&
 
     symbolic::Context ctx;
     lower::SourceMap map;
-    auto lowered = lower::LowerStrategy(*strategy, module, ctx, map);
-    if (const auto* failure = std::get_if<lower::LoweringError>(&lowered)) {
-        diags.Report(frontend::DiagnosticKind::NotLowerable, failure->range, failure->message);
+    const std::optional<DerivedStrategy> derived =
+        DeriveStrategy(*strategy, module, ctx, map, diags);
+    if (!derived) {
         return finish(ExitCode::UserError);
     }
-    const auto& strategyExpr = std::get<lower::LoweredStrategy>(lowered);
-    const symbolic::Expr point = ctx.Parameter(PointName(*strategy), strategyExpr.output->shape());
-    std::optional<symbolic::Result<symbolic::PdfForm>> derived;
-    if (strategy->inverseBody) {
-        auto inverse =
-            lower::LowerInverse(*strategy, module, point, strategyExpr.uniformCount, ctx, map);
-        if (const auto* failure = std::get_if<lower::LoweringError>(&inverse)) {
-            diags.Report(frontend::DiagnosticKind::NotLowerable, failure->range, failure->message);
-            return finish(ExitCode::UserError);
-        }
-        const auto& u = std::get<std::vector<symbolic::Expr>>(inverse);
-        if (const auto bad = lower::VerifyInverse(strategyExpr, point, u)) {
-            diags.Report(frontend::DiagnosticKind::InverseMismatch, strategy->inverseBody->range,
-                         "the inverse does not undo the strategy: at u = " + Tuple(bad->u)
-                             + " it gives " + Tuple(bad->back));
-            return finish(ExitCode::UserError);
-        }
-        derived.emplace(lower::PdfWithInverse(strategyExpr.output, point, u));
-    } else {
-        derived.emplace(symbolic::DerivePdf(strategyExpr.output, point));
-    }
-    const auto& form = *derived;
-    if (!form) {
-        const symbolic::DerivationError& e = form.error();
-        const frontend::SourceRange at = e.tag ? map.Range(*e.tag) : strategy->name.range;
-        frontend::Diagnostic& d = diags.Report(
-            frontend::DiagnosticKind::CannotDerive, at,
-            "cannot derive the density of '" + strategy->name.name + "': " + e.message
-                + (e.subexpression ? " (in " + symbolic::ToString(e.subexpression) + ")" : ""));
-        d.notes.push_back({strategy->name.range,
-                           "an 'inverse (x: T) { ... }' block after the strategy's body can "
-                           "supply the inverse"});
-        return finish(ExitCode::UserError);
-    }
+    const lower::LoweredStrategy& strategyExpr = derived->lowered;
+    const symbolic::PdfForm* form = &derived->form;
     const frontend::SourceFile& file = *module.file;
     const auto at = file.Position(strategy->range.begin.offset);
     const std::string location = file.Name() + ":" + std::to_string(at.line);

@@ -22,7 +22,8 @@ Expr SquaredNorm(Expr v) {
 
 } // namespace
 
-Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage) {
+Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage,
+                  const GuardTolerance& tolerance) {
     Context& ctx = output->context();
     Expr zero = ctx.Literal(0);
     Expr one = ctx.Literal(1);
@@ -30,13 +31,12 @@ Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage) {
     for (Expr u : preimage.u) {
         guard = And(guard, And(Le(zero, u), Lt(u, one)));
     }
-    const Rational tol2(1, 100000000000000); // (1e-7)^2
     Expr residual = Substitute(output, Binding(ctx, preimage)) - point;
-    return Simplify(
-        And(guard, Le(SquaredNorm(residual), ctx.Literal(tol2) * (1 + SquaredNorm(point)))));
+    return Simplify(And(guard, Le(SquaredNorm(residual),
+                                  ctx.Literal(tolerance.squared) * (1 + SquaredNorm(point)))));
 }
 
-Result<PdfForm> DerivePdf(Expr output, Expr point) {
+Result<PdfForm> DerivePdf(Expr output, Expr point, const GuardTolerance& tolerance) {
     Result<Density> density = DeriveDensity(output, point);
     if (!density) {
         return density.error();
@@ -45,16 +45,17 @@ Result<PdfForm> DerivePdf(Expr output, Expr point) {
     if (!inverse) {
         return inverse.error();
     }
-    return AssemblePdf(output, point, *density, *inverse);
+    return AssemblePdf(output, point, *density, *inverse, tolerance);
 }
 
-PdfForm AssemblePdf(Expr output, Expr point, const Density& density, const Inverse& inverse) {
+PdfForm AssemblePdf(Expr output, Expr point, const Density& density, const Inverse& inverse,
+                    const GuardTolerance& tolerance) {
     Context& ctx = output->context();
     PdfForm form{Expr(), density, inverse, {}};
     std::vector<Expr> terms;
     for (const Preimage& p : inverse.preimages) {
         Expr value = Simplify(Substitute(density.factor, Binding(ctx, p)) * density.pointFactor);
-        terms.push_back(Select(ForwardGuard(output, point, p), value, ctx.Literal(0)));
+        terms.push_back(Select(ForwardGuard(output, point, p, tolerance), value, ctx.Literal(0)));
         form.densities.push_back(RewriteForAccuracy(value));
     }
     form.pdf = RewriteForAccuracy(terms.empty() ? ctx.Literal(0) : Simplify(Add(terms)));

@@ -21,14 +21,24 @@ struct PdfForm {
     std::vector<Expr> densities;
 };
 
-// 0 <= u_j < 1 for every j, and |f(u) - x|^2 <= tol^2 (1 + |x|^2) with tol = 1e-7: far above
-// the rounding error of the round trip (~1e-15 relative) and far below the distance of any
-// other branch's image.
-Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage);
+// The relative tolerance of the forward guard's round trip, by the precision the pdf will be
+// evaluated in: far above that precision's round-trip error (~1e-15 in double, ~1e-6 in
+// float) and far below the distance of any other branch's image.
+struct GuardTolerance {
+    Rational squared;
+    static GuardTolerance Double() { return {Rational(1, 100000000000000)}; } // (1e-7)^2
+    static GuardTolerance Float() { return {Rational(1, 10000000000)}; }      // (1e-5)^2
+};
 
-Result<PdfForm> DerivePdf(Expr output, Expr point);
+// 0 <= u_j < 1 for every j, and |f(u) - x|^2 <= tol^2 (1 + |x|^2).
+Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage,
+                  const GuardTolerance& tolerance = GuardTolerance::Double());
+
+Result<PdfForm> DerivePdf(Expr output, Expr point,
+                          const GuardTolerance& tolerance = GuardTolerance::Double());
 
 // The pdf from a density and an inverse found elsewhere (a user-supplied inverse).
-PdfForm AssemblePdf(Expr output, Expr point, const Density& density, const Inverse& inverse);
+PdfForm AssemblePdf(Expr output, Expr point, const Density& density, const Inverse& inverse,
+                    const GuardTolerance& tolerance = GuardTolerance::Double());
 
 } // namespace aether::symbolic

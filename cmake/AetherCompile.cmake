@@ -1,0 +1,43 @@
+# aeth_add_library(<target> SOURCES a.aeth ... [PRECISION f32|f64] [NAMESPACE ns]
+#                  [INCLUDE_DIRS dir ...])
+#   Compiles each .aeth module with `aethc compile --emit cpp` at build time into
+#   <binary dir>/<target>.aeth/<module>.h/.cpp and builds them into the static library
+#   <target>, whose users include "<module>.h". aethc writes a dependency file listing every
+#   module a source imports, so editing an imported .aeth file rebuilds its users (Ninja and
+#   Makefile generators). Each module's namespace is aeth::<module> unless NAMESPACE is given.
+#   Needs the `aethc` and `aether_kernel` targets (this project's build) to exist.
+function(aeth_add_library target)
+    cmake_parse_arguments(ARG "" "PRECISION;NAMESPACE" "SOURCES;INCLUDE_DIRS" ${ARGN})
+    if(NOT ARG_SOURCES)
+        message(FATAL_ERROR "aeth_add_library(${target}): no SOURCES")
+    endif()
+    if(NOT ARG_PRECISION)
+        set(ARG_PRECISION f32)
+    endif()
+    set(options --precision ${ARG_PRECISION})
+    if(ARG_NAMESPACE)
+        list(APPEND options --namespace ${ARG_NAMESPACE})
+    endif()
+    foreach(dir IN LISTS ARG_INCLUDE_DIRS)
+        get_filename_component(dir "${dir}" ABSOLUTE)
+        list(APPEND options -I ${dir})
+    endforeach()
+    set(out "${CMAKE_CURRENT_BINARY_DIR}/${target}.aeth")
+    set(generated)
+    foreach(source IN LISTS ARG_SOURCES)
+        get_filename_component(path "${source}" ABSOLUTE)
+        get_filename_component(stem "${source}" NAME_WE)
+        add_custom_command(
+            OUTPUT "${out}/${stem}.h" "${out}/${stem}.cpp"
+            COMMAND aethc compile "${path}" -o "${out}" ${options} --depfile "${out}/${stem}.d"
+            DEPENDS "${path}" aethc
+            DEPFILE "${out}/${stem}.d"
+            COMMENT "aethc compile ${source}"
+            VERBATIM)
+        list(APPEND generated "${out}/${stem}.cpp")
+    endforeach()
+    add_library(${target} STATIC ${generated})
+    target_include_directories(${target} PUBLIC "${out}")
+    target_link_libraries(${target} PUBLIC aether_kernel)
+    target_compile_features(${target} PUBLIC cxx_std_20)
+endfunction()

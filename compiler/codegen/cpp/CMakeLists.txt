@@ -1,0 +1,11 @@
+# The C++ backend: strategies (as symbolic forms) to one header and one source per module.
+aether_add_library(aether_codegen_cpp
+    SOURCES
+        scalarize.cpp
+        expression_emitter.cpp
+        cpp_emitter.cpp
+    DEPENDS aether_symbolic)
+
+aether_add_unit_tests(aether_codegen_cpp_tests
+    SOURCES expression_emitter_test.cpp
+    DEPENDS aether_codegen_cpp)

@@ -1,0 +1,358 @@
+#include "codegen/cpp/expression_emitter.h"
+
+#include "symbolic/context.h"
+#include "symbolic/printer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+namespace aether::codegen::cpp {
+
+using symbolic::Expr;
+using symbolic::NodeKind;
+using symbolic::Rational;
+
+namespace {
+
+// C++ precedence levels, loosest first.
+enum Precedence : int {
+    kConditional = 1,
+    kOr,
+    kAnd,
+    kEquality,
+    kRelational,
+    kAdditive,
+    kMultiplicative,
+    kUnary,
+    kAtomic,
+};
+
+const char* Component(int i) {
+    static const char* const names[] = {".x", ".y", ".z", ".w"};
+    return names[i];
+}
+
+bool IsNegative(Expr e) {
+    return e->IsLiteral() && e->value().IsNegative();
+}
+
+} // namespace
+
+std::string FloatLiteral(double value, Precision precision) {
+    char buffer[40];
+    if (precision == Precision::F32) {
+        std::snprintf(buffer, sizeof buffer, "%.9g",
+                      static_cast<double>(static_cast<float>(value)));
+    } else {
+        std::snprintf(buffer, sizeof buffer, "%.17g", value);
+    }
+    std::string s = buffer;
+    // Shortest form that reads back as the same value, for readability: 0.5 not 0.5000...
+    for (int digits = 1; digits < 17; ++digits) {
+        std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+        const double back = std::strtod(buffer, nullptr);
+        if (precision == Precision::F32 ? static_cast<float>(back) == static_cast<float>(value)
+                                        : back == value) {
+            s = buffer;
+            break;
+        }
+    }
+    if (s.find_first_of(".en") == std::string::npos) {
+        s += ".0";
+    }
+    return precision == Precision::F32 ? s + "f" : s;
+}
+
+void ExpressionEmitter::BindUniform(int index, std::string text) {
+    uniforms_[index] = std::move(text);
+}
+
+void ExpressionEmitter::BindParameter(const std::string& name, std::string text) {
+    parameters_[name] = std::move(text);
+}
+
+void ExpressionEmitter::CountUses(Expr root) {
+    if (uses_[root.get()]++ > 0) {
+        return; // its operands were counted on the first visit
+    }
+    for (Expr x : root->operands()) {
+        CountUses(x);
+    }
+}
+
+std::string ExpressionEmitter::Emit(Expr e) {
+    return EmitNode(e).text;
+}
+
+std::string ExpressionEmitter::At(Expr e, int precedence) {
+    Text t = EmitNode(e);
+    return t.precedence < precedence ? "(" + t.text + ")" : t.text;
+}
+
+std::string ExpressionEmitter::Atom(Expr e) {
+    Text t = EmitNode(e);
+    if (t.precedence >= kAtomic) {
+        return t.text;
+    }
+    return Define(e, t.text);
+}
+
+std::string ExpressionEmitter::Define(Expr e, const std::string& text) {
+    const std::string name = "t" + std::to_string(temporaries_++);
+    statements_ += std::string("    const ") + (e->shape().IsBool() ? "bool " : "Float ") + name
+                   + " = " + text + ";\n";
+    emitted_[e.get()] = {name, kAtomic};
+    return name;
+}
+
+std::string ExpressionEmitter::Call(const char* function, Expr e) {
+    std::string s = std::string(function) + "(";
+    for (std::size_t i = 0; i < e->arity(); ++i) {
+        s += (i ? ", " : "") + At(e->operand(i), kConditional);
+    }
+    return s + ")";
+}
+
+ExpressionEmitter::Text ExpressionEmitter::EmitNode(Expr e) {
+    if (auto it = emitted_.find(e.get()); it != emitted_.end()) {
+        return it->second;
+    }
+    Text t = EmitUncached(e);
+    // A leaf is as cheap to repeat as a temporary; anything else used twice is computed once.
+    const bool leaf = e->arity() == 0 || (e->Is(NodeKind::Index) && t.text == Leaf(e));
+    if (uses_[e.get()] > 1 && !leaf) {
+        return {Define(e, t.text), kAtomic};
+    }
+    emitted_[e.get()] = t;
+    return t;
+}
+
+std::string ExpressionEmitter::Leaf(Expr e) {
+    switch (e->kind()) {
+    case NodeKind::Uniform: {
+        auto it = uniforms_.find(e->index());
+        if (it == uniforms_.end()) {
+            throw std::logic_error("emit: unbound uniform u" + std::to_string(e->index()));
+        }
+        return it->second;
+    }
+    case NodeKind::Parameter: {
+        auto it = parameters_.find(e->name());
+        if (it == parameters_.end()) {
+            throw std::logic_error("emit: unbound parameter " + e->name());
+        }
+        return it->second;
+    }
+    case NodeKind::Index: {
+        Expr base = e->operand(0);
+        if (base->Is(NodeKind::Parameter)) {
+            return Leaf(base) + Component(e->index());
+        }
+        if (base->Is(NodeKind::Index) && base->operand(0)->Is(NodeKind::Parameter)) {
+            return Leaf(base->operand(0)) + "[" + std::to_string(base->index()) + "]"
+                   + Component(e->index());
+        }
+        break;
+    }
+    default:
+        break;
+    }
+    throw std::logic_error("emit: not a leaf: " + symbolic::ToString(e));
+}
+
+ExpressionEmitter::Text ExpressionEmitter::EmitUncached(Expr e) {
+    const auto unary = [&](const char* f) { return Text{Call(f, e), kAtomic}; };
+    const auto binary = [&](const char* op, int precedence) {
+        return Text{At(e->operand(0), precedence) + op + At(e->operand(1), precedence + 1),
+                    precedence};
+    };
+    switch (e->kind()) {
+    case NodeKind::Literal:
+        if (e->shape().IsBool()) {
+            return {e->value().IsZero() ? "false" : "true", kAtomic};
+        }
+        return {FloatLiteral(e->value().ToDouble(), precision_), IsNegative(e) ? kUnary : kAtomic};
+    case NodeKind::Constant:
+        return {"kPi", kAtomic};
+    case NodeKind::Uniform:
+    case NodeKind::Parameter:
+    case NodeKind::Index:
+        return {Leaf(e), kAtomic};
+    case NodeKind::Add:
+        return EmitAdd(e);
+    case NodeKind::Mul:
+        return EmitMul(e);
+    case NodeKind::Pow:
+        return EmitPow(e->operand(0), e->operand(1));
+    case NodeKind::Exp:
+        return unary("std::exp");
+    case NodeKind::Log:
+        return unary("std::log");
+    case NodeKind::Expm1:
+        return unary("std::expm1");
+    case NodeKind::Log1p:
+        return unary("std::log1p");
+    case NodeKind::Sin:
+        return unary("std::sin");
+    case NodeKind::Cos:
+        return unary("std::cos");
+    case NodeKind::Tan:
+        return unary("std::tan");
+    case NodeKind::Asin:
+        return unary("SafeAsin");
+    case NodeKind::Acos:
+        return unary("SafeAcos");
+    case NodeKind::Atan:
+        return unary("std::atan");
+    case NodeKind::Atan2:
+        return unary("std::atan2");
+    case NodeKind::Abs:
+        return unary("std::abs");
+    case NodeKind::Sign:
+        return unary("Sign");
+    case NodeKind::Min:
+        return unary("std::min");
+    case NodeKind::Max:
+        return unary("std::max");
+    case NodeKind::Select:
+        return {At(e->operand(0), kOr) + " ? " + At(e->operand(1), kOr) + " : "
+                    + At(e->operand(2), kConditional),
+                kConditional};
+    case NodeKind::Lt:
+        return binary(" < ", kRelational);
+    case NodeKind::Le:
+        return binary(" <= ", kRelational);
+    case NodeKind::Eq:
+        return binary(" == ", kEquality);
+    case NodeKind::Ne:
+        return binary(" != ", kEquality);
+    case NodeKind::And:
+        return binary(" && ", kAnd);
+    case NodeKind::Or:
+        return binary(" || ", kOr);
+    case NodeKind::Not:
+        return {"!" + At(e->operand(0), kUnary), kUnary};
+    case NodeKind::Wild:
+    case NodeKind::MakeVector:
+    case NodeKind::MakeMatrix:
+    case NodeKind::Dot:
+    case NodeKind::Cross:
+    case NodeKind::MatVec:
+    case NodeKind::Transpose:
+        break;
+    }
+    throw std::logic_error("emit: not a scalar node: " + symbolic::ToString(e));
+}
+
+ExpressionEmitter::Text ExpressionEmitter::EmitAdd(Expr e) {
+    // A term with a negative coefficient is subtracted: a - 2 * b, not a + -2 * b; so the sum
+    // starts with a positive term where it has one.
+    const auto isNegative = [](Expr term) {
+        return IsNegative(term) || (term->Is(NodeKind::Mul) && IsNegative(term->operand(0)));
+    };
+    std::vector<Expr> terms;
+    for (Expr term : e->operands()) {
+        if (!isNegative(term)) {
+            terms.push_back(term);
+        }
+    }
+    for (Expr term : e->operands()) {
+        if (isNegative(term)) {
+            terms.push_back(term);
+        }
+    }
+    std::string s;
+    for (Expr term : terms) {
+        const bool negative = isNegative(term);
+        if (s.empty()) {
+            s = At(term, kAdditive);
+            continue;
+        }
+        if (!negative) {
+            s += " + " + At(term, kAdditive + 1);
+            continue;
+        }
+        Text t = EmitNode(term);
+        // EmitMul/literals put the sign first; strip it so that the term reads "- x".
+        if (t.text.size() > 1 && t.text[0] == '-' && t.precedence >= kMultiplicative) {
+            s += " - " + t.text.substr(1);
+        } else {
+            s += " + " + (t.precedence <= kAdditive ? "(" + t.text + ")" : t.text);
+        }
+    }
+    return {s, kAdditive};
+}
+
+ExpressionEmitter::Text ExpressionEmitter::EmitMul(Expr e) {
+    std::string numerator;
+    std::string denominator;
+    int denominatorFactors = 0;
+    bool negate = false;
+    const auto append = [](std::string& s, const std::string& factor) {
+        s += (s.empty() ? "" : " * ") + factor;
+    };
+    for (Expr f : e->operands()) {
+        if (f->IsLiteral(Rational(-1))) {
+            negate = !negate;
+            continue;
+        }
+        if (IsNegative(f)) {
+            negate = !negate;
+            append(numerator, FloatLiteral(-f->value().ToDouble(), precision_));
+            continue;
+        }
+        if (f->Is(NodeKind::Pow) && IsNegative(f->operand(1))) {
+            const Rational power = symbolic::Negate(f->operand(1)->value());
+            Text d = power == Rational(1) ? EmitNode(f->operand(0))
+                                          : EmitPow(f->operand(0), f->context().Literal(power));
+            append(denominator, d.precedence <= kMultiplicative ? "(" + d.text + ")" : d.text);
+            ++denominatorFactors;
+            continue;
+        }
+        append(numerator, At(f, kMultiplicative));
+    }
+    std::string s = numerator.empty() ? FloatLiteral(1, precision_) : numerator;
+    if (!denominator.empty()) {
+        s += " / " + (denominatorFactors > 1 ? "(" + denominator + ")" : denominator);
+    }
+    if (negate) {
+        // -a * b / c reads as ((-a) * b) / c, which is -(a * b / c) exactly: negation is exact.
+        return {"-" + s, numerator.find(' ') == std::string::npos && denominator.empty()
+                             ? kUnary
+                             : kMultiplicative};
+    }
+    return {s, kMultiplicative};
+}
+
+ExpressionEmitter::Text ExpressionEmitter::EmitPow(Expr base, const Expr& exponent) {
+    if (!exponent->IsLiteral()) {
+        return {"std::pow(" + At(base, kConditional) + ", " + At(exponent, kConditional) + ")",
+                kAtomic};
+    }
+    const Rational p = exponent->value();
+    if (p == Rational(1, 2)) {
+        return {"SafeSqrt(" + At(base, kConditional) + ")", kAtomic};
+    }
+    if (p == Rational(-1)) {
+        return {FloatLiteral(1, precision_) + " / " + At(base, kUnary), kMultiplicative};
+    }
+    if (p == Rational(-1, 2)) {
+        return {FloatLiteral(1, precision_) + " / SafeSqrt(" + At(base, kConditional) + ")",
+                kMultiplicative};
+    }
+    if (p == Rational(2) || p == Rational(3)) {
+        const std::string b = Atom(base);
+        return {p == Rational(2) ? b + " * " + b : b + " * " + b + " * " + b, kMultiplicative};
+    }
+    if (p == Rational(3, 2)) {
+        const std::string b = Atom(base);
+        return {b + " * SafeSqrt(" + b + ")", kMultiplicative};
+    }
+    return {"std::pow(" + At(base, kConditional) + ", " + FloatLiteral(p.ToDouble(), precision_)
+                + ")",
+            kAtomic};
+}
+
+} // namespace aether::codegen::cpp

@@ -1,0 +1,33 @@
+// The derivation step `explain` and `compile` share: a checked strategy lowered to the symbolic
+// engine, its user-supplied inverse verified (or an inverse derived), and its pdf formed, with
+// every failure reported as a diagnostic at its source.
+#pragma once
+
+#include "frontend/ast.h"
+#include "frontend/diagnostics.h"
+#include "lower/strategy_lowering.h"
+#include "sema/module_loader.h"
+#include "symbolic/pdf.h"
+
+#include <optional>
+
+namespace aether::driver {
+
+struct DerivedStrategy {
+    const frontend::StrategyItem* item = nullptr;
+    lower::LoweredStrategy lowered;
+    symbolic::Expr point; // the parameter standing for the query point of pdf and inverse
+    symbolic::PdfForm form;
+    // Whether every point the strategy samples has exactly one preimage, so that the Jacobian
+    // density at the sample is the pdf there (a mixture's is not: its branches overlap).
+    // Established at seeded samples, with the parameters at fixed moderate values.
+    bool oneToOne = false;
+};
+
+// Reports the reason to `diags` and returns nothing when the strategy cannot be derived.
+std::optional<DerivedStrategy>
+DeriveStrategy(const frontend::StrategyItem& strategy, const sema::LoadedModule& module,
+               symbolic::Context& ctx, lower::SourceMap& map, frontend::DiagnosticEngine& diags,
+               const symbolic::GuardTolerance& tolerance = symbolic::GuardTolerance::Double());
+
+} // namespace aether::driver

@@ -1,0 +1,19 @@
+#!/bin/sh
+# The C++ that aethc generates for the whole standard library, in both precisions, compiles
+# warning-free (-Wall -Wextra -Werror) with each given compiler.
+# Usage: generated_code_compiles.sh AETHC SOURCE_DIR WORK_DIR CXX...
+set -eu
+aethc=$1 source=$2 work=$3
+shift 3
+rm -rf "$work" && mkdir -p "$work"
+for precision in f32 f64; do
+    "$aethc" compile $(find "$source/stdlib" -name '*.aeth' | sort) -o "$work/$precision" \
+        --precision "$precision"
+    for cxx in "$@"; do
+        for file in "$work/$precision"/*.cpp; do
+            "$cxx" -std=c++20 -Wall -Wextra -Wpedantic -Wshadow -Werror -O1 -I "$source/runtime" \
+                -c "$file" -o "$file.$(basename "$cxx").o"
+        done
+    done
+done
+echo "generated code compiles with: $*"
