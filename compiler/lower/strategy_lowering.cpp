@@ -320,6 +320,7 @@ private:
     }
 
     Expr CallBuiltin(const CallExpr& e, const std::string& name, const std::vector<Expr>& a);
+    Expr CallMethod(const CallExpr& e, const MemberExpr& callee);
     Expr Inline(const CallExpr& e, const Item& item, const std::vector<Expr>& args);
 
     const sema::LoadedModule& module_;
@@ -331,6 +332,9 @@ private:
 };
 
 Expr Lowering::VisitCall(const CallExpr& e) {
+    if (const auto* member = e.callee->As<MemberExpr>()) {
+        return Tag(CallMethod(e, *member), e.range);
+    }
     const auto* callee = e.callee->As<NameExpr>();
     if (!callee) {
         Fail(e.callee->range, "only calls of functions and strategies by name are lowered");
@@ -354,6 +358,22 @@ Expr Lowering::VisitCall(const CallExpr& e) {
         return Inline(e, *item, args);
     }
     return Tag(CallBuiltin(e, callee->name, args), e.range);
+}
+
+// Methods of values the engine represents: a frame's change of basis (its matrix, or the
+// transpose, which is its inverse for an orthonormal frame).
+Expr Lowering::CallMethod(const CallExpr& e, const MemberExpr& callee) {
+    const std::string& name = callee.member.name;
+    if (name == "to_world" || name == "to_local") {
+        Expr frame = Visit(*callee.base);
+        const std::vector<Expr> args = Arguments(e);
+        if (frame->shape() == Shape::Matrix(3) && args.size() == 1
+            && args[0]->shape() == Shape::Vector(3)) {
+            return name == "to_world" ? symbolic::ToWorld(frame, args[0])
+                                      : symbolic::ToLocal(frame, args[0]);
+        }
+    }
+    Fail(callee.member.range, "the method '" + name + "' is not lowered in strategies");
 }
 
 Expr Lowering::Inline(const CallExpr& e, const Item& item, const std::vector<Expr>& args) {

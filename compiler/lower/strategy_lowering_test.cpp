@@ -85,3 +85,26 @@ TEST_CASE("what lowering cannot handle is an error at its source", "[lower]") {
     CHECK(e.message == "discrete choices are not lowered to the symbolic engine yet");
     CHECK(e.range.begin.offset == text.find("choose"));
 }
+
+TEST_CASE("a frame's to_world and to_local lower to its matrix and transpose", "[lower]") {
+    Lowered l;
+    Lower(l,
+          "strategy turned(frame: Frame) -> vec3 {\n"
+          "    let u = uniform2();\n"
+          "    let z = 1 - 2 * u.x;\n"
+          "    let r = sqrt(1 - z * z);\n"
+          "    let phi = 2 * pi * u.y;\n"
+          "    return frame.to_world(vec3(r * cos(phi), r * sin(phi), z));\n"
+          "}\n",
+          "turned");
+    const auto& s = std::get<lower::LoweredStrategy>(l.result);
+    const auto pdf =
+        symbolic::DerivePdf(s.output, l.ctx.Parameter("x", symbolic::Shape::Vector(3)));
+    REQUIRE(pdf);
+    CHECK(symbolic::ToString(pdf->density.factor) == "1 / (4 * pi)");
+    Lowered b;
+    Lower(b, "strategy back(frame: Frame) -> vec3 { return frame.to_local(uniform3()); }\n",
+          "back");
+    CHECK(symbolic::ToString(std::get<lower::LoweredStrategy>(b.result).output)
+          == "mul(transpose(frame), vec3(u0, u1, u2))");
+}

@@ -9,6 +9,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <numbers>
+
 using namespace aether::symbolic;
 
 TEST_CASE("range analysis bounds expressions of uniforms", "[symbolic]") {
@@ -25,6 +27,20 @@ TEST_CASE("range analysis bounds expressions of uniforms", "[symbolic]") {
     CHECK(r.Of(2 * ctx.Pi() * u).lo == 0.0);
     CHECK(r.IsNonNegative(
         Dot(ctx.Parameter("v", Shape::Vector(3)), ctx.Parameter("v", Shape::Vector(3)))));
+}
+
+TEST_CASE("range analysis bounds each side of a select where it is taken", "[symbolic]") {
+    Context ctx;
+    // The angle of (a, b) in [0, 2 pi): atan2 shifted by a turn where it is negative.
+    Expr angle = Atan2(ctx.Parameter("b"), ctx.Parameter("a"));
+    Expr wrapped = Select(Lt(angle, ctx.Literal(0)), angle + 2 * ctx.Pi(), angle);
+    RangeAnalysis ranges;
+    const Interval r = ranges.Of(wrapped);
+    CHECK(r.lo == Approx(0.0).margin(1e-15));
+    CHECK(r.hi == Approx(2 * std::numbers::pi));
+    // Without the narrowing the first side alone would reach down to pi - pi = 0 and up to
+    // 3 pi; the bound must not exceed one turn.
+    CHECK(r.hi < 2 * std::numbers::pi + 1e-12);
 }
 
 TEST_CASE("patterns match sums and products modulo commutativity", "[symbolic]") {

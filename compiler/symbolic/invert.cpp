@@ -64,13 +64,22 @@ Result<Inverse> Invert(Expr output, Expr point) {
                 if (it != s.solved.end()) {
                     p.u.push_back(Simplify(it->second));
                 } else if ((mask >> j) & 1) {
+                    if (s.negligible) {
+                        break;
+                    }
                     return DerivationError::At(ctx.Uniform(j),
                                                "this uniform is not determined by the output");
                 } else {
                     p.u.push_back(ctx.Literal(0)); // unused by the strategy: any value will do
                 }
             }
-            inverse.preimages.push_back(std::move(p));
+            // Two routes through the patterns may reach the same candidate (hash-consing makes
+            // equal expressions the same node); it is one preimage, counted once.
+            const bool seen = std::any_of(inverse.preimages.begin(), inverse.preimages.end(),
+                                          [&](const Preimage& q) { return q.u == p.u; });
+            if (p.u.size() == static_cast<std::size_t>(n) && !seen) {
+                inverse.preimages.push_back(std::move(p));
+            }
             continue;
         }
         bool applied = false;
@@ -80,6 +89,10 @@ Result<Inverse> Invert(Expr output, Expr point) {
                 continue;
             }
             if (!*r) {
+                if (s.negligible) {
+                    applied = true; // dropped: a branch of probability zero
+                    break;
+                }
                 return r->error();
             }
             if (std::find(inverse.patterns.begin(), inverse.patterns.end(), pattern.name)
@@ -96,7 +109,7 @@ Result<Inverse> Invert(Expr output, Expr point) {
             applied = true;
             break;
         }
-        if (!applied) {
+        if (!applied && !s.negligible) {
             return DerivationError::At(s.equations.front().lhs,
                                        "no inversion pattern applies to this subexpression");
         }

@@ -96,6 +96,52 @@ std::optional<TrigFactor> FindTrig(Expr e, NodeKind kind) {
 // r cos(theta) = X, r sin(theta) = Y: r = hypot(X, Y), theta = atan2(Y, X) + 2 pi k (and, if r
 // may be negative, r = -hypot, theta = atan2(-Y, -X) + 2 pi k). With r = 1 this is the sin/cos
 // pair.
+// Whether e is a number: literals and pi only.
+bool IsNumber(Expr e) {
+    if (e->Is(NodeKind::Parameter) || e->Is(NodeKind::Uniform) || e->Is(NodeKind::Wild)) {
+        return false;
+    }
+    for (Expr x : e->operands()) {
+        if (!IsNumber(x)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+// When the sampled angle is a + b u_j, sweeping one full turn [start, start + 2 pi) as u_j
+// goes over [0, 1), with start in (-pi, pi]: the angle of (x, y) in that range, from
+// atan2 in (-pi, pi], as one expression. It replaces three periodic candidates (and their
+// guards) by one, and no point on the seam is reached twice.
+std::optional<Expr> AngleInSampledRange(Expr angle, Expr atan2) {
+    if (std::popcount(angle->uniformMask()) != 1) {
+        return std::nullopt;
+    }
+    Context& ctx = angle->context();
+    Expr u = ctx.Uniform(std::countr_zero(angle->uniformMask()));
+    Expr at0 = Simplify(Substitute(angle, {{u, ctx.Literal(0)}}));
+    Expr at1 = Simplify(Substitute(angle, {{u, ctx.Literal(1)}}));
+    if (!IsNumber(at0) || !IsNumber(at1) || !IsZero(Simplify(angle - (at0 + (at1 - at0) * u)))) {
+        return std::nullopt;
+    }
+    const Expr sweep = Simplify(at1 - at0);
+    Expr start;
+    if (IsZero(Simplify(sweep - 2 * ctx.Pi()))) {
+        start = at0;
+    } else if (IsZero(Simplify(sweep + 2 * ctx.Pi()))) {
+        start = at1;
+    } else {
+        return std::nullopt;
+    }
+    RangeAnalysis ranges;
+    const Interval s = ranges.Of(start);
+    const double pi = 3.14159265358979323846;
+    if (!(s.lo == s.hi && s.lo > -pi && s.lo <= pi)) {
+        return std::nullopt;
+    }
+    return Simplify(Select(Lt(atan2, start), atan2 + 2 * ctx.Pi(), atan2));
+}
+
 PatternResult PolarPair(const InversionState& s) {
     for (std::size_t a = 0; a < s.equations.size(); ++a) {
         const Equation& ea = s.equations[a];
@@ -134,6 +180,15 @@ PatternResult PolarPair(const InversionState& s) {
                     break;
                 }
                 Expr angle = sign > 0 ? Atan2(y, x) : Atan2(-y, -x);
+                if (const auto wrapped = AngleInSampledRange(c->angle, angle)) {
+                    InversionState n = base;
+                    if (!IsConstant(c->rest)) {
+                        n.equations.push_back({c->rest, sign > 0 ? hyp : -hyp});
+                    }
+                    n.equations.push_back({c->angle, *wrapped});
+                    next.push_back(std::move(n));
+                    continue;
+                }
                 for (int k : kPeriods) {
                     InversionState n = base;
                     if (!IsConstant(c->rest)) {

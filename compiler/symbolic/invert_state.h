@@ -23,6 +23,10 @@ struct Equation {
 struct InversionState {
     std::vector<Equation> equations;
     std::map<int, Expr> solved; // uniform index -> expression in the point
+    // Reached only on a set of uniforms of measure zero (the side of a select where an equation
+    // between non-constant expressions of the uniforms holds, as at the centre of the concentric
+    // disk): it carries no probability, so if it cannot be solved it is dropped, not an error.
+    bool negligible = false;
 };
 
 // A pattern either does not apply (nullopt), or replaces the state by its successors (one per

@@ -325,6 +325,38 @@ TEST_CASE("the concentric disk mapping: selects, polar pairs, density 1/pi", "[s
     CheckRoundTrip(disk, x, {}, {}, {"piecewise", "linear-vector", "polar-pair"});
 }
 
+TEST_CASE("a branch taken on a set of measure zero is dropped when it cannot be solved",
+          "[symbolic][invert]") {
+    Context ctx;
+    // The concentric disk with its guard at the centre: where a = b = 0 the angle is 0, and
+    // that branch, (b, 0), does not determine u0. It carries no probability.
+    Expr a = 2 * ctx.Uniform(0) - 1;
+    Expr b = 2 * ctx.Uniform(1) - 1;
+    Expr wedge = Lt(Abs(b), Abs(a));
+    Expr r = Select(wedge, a, b);
+    Expr phi = Select(
+        wedge, ctx.Pi() / 4 * (b / a),
+        Select(Ne(b, ctx.Literal(0)), ctx.Pi() / 2 - ctx.Pi() / 4 * (a / b), ctx.Literal(0)));
+    Expr disk = MakeVector({r * Cos(phi), r * Sin(phi)});
+    Expr x = ctx.Parameter("x", Shape::Vector(2));
+    CheckRoundTrip(disk, x, {}, {}, {"piecewise", "linear-vector", "polar-pair"});
+    Result<PdfForm> pdf = DerivePdf(disk, x);
+    REQUIRE(pdf);
+    CHECK(EvaluateScalar(pdf->pdf, {{}, {{"x", Value::Vector({0.3, -0.5})}}})
+          == Approx(1 / std::numbers::pi));
+    CHECK(EvaluateScalar(pdf->pdf, {{}, {{"x", Value::Vector({-0.1, 0.7})}}})
+          == Approx(1 / std::numbers::pi));
+    // A condition that holds on a set of positive measure is no excuse: u1 < 1/2 is half of
+    // the square, and the error stands.
+    Expr out = Select(Lt(ctx.Uniform(1), ctx.Literal(1, 2)), ctx.Uniform(0), ctx.Uniform(0));
+    REQUIRE_FALSE(Invert(out + 0 * ctx.Uniform(1), ctx.Parameter("y")));
+    // Nor is an equation that holds where a piecewise expression is flat: max(u1, 1/2) = 1/2
+    // on half of the square.
+    Expr flat = Select(Eq(Max(ctx.Uniform(1), ctx.Literal(1, 2)), ctx.Literal(1, 2)),
+                       ctx.Uniform(0), ctx.Uniform(0) + ctx.Uniform(1));
+    REQUIRE_FALSE(Invert(flat, ctx.Parameter("y")));
+}
+
 TEST_CASE("a point in the unit ball: radius and direction, volume density 3 / (4 pi)",
           "[symbolic][invert]") {
     Context ctx;

@@ -2,6 +2,7 @@
 // reflection and refraction half vectors), normalized vectors and linear combinations of
 // constant directions.
 #include "symbolic/context.h"
+#include "symbolic/derivative.h"
 #include "symbolic/invert_state.h"
 #include "symbolic/jacobian.h"
 #include "symbolic/ops.h"
@@ -42,6 +43,56 @@ Expr FirstSelect(Expr e) {
     return Expr();
 }
 
+// Whether e is real-analytic where it is defined (no piecewise node but abs, which is zero only
+// where its operand is): then, unless it is constant, each of its level sets has measure zero.
+bool Analytic(Expr e) {
+    switch (e->kind()) {
+    case NodeKind::Sign:
+    case NodeKind::Min:
+    case NodeKind::Max:
+    case NodeKind::Select:
+        return false;
+    default:
+        break;
+    }
+    if (e->shape().IsBool()) {
+        return false;
+    }
+    return std::all_of(e->operands().begin(), e->operands().end(), Analytic);
+}
+
+// Whether `condition` holds only on a set of uniforms of measure zero: a == b with a - b an
+// analytic function that varies with some unsolved uniform.
+bool HoldsOnNullSet(const InversionState& s, Expr condition) {
+    if (!condition->Is(NodeKind::Eq)) {
+        return false;
+    }
+    Expr difference = Simplify(condition->operand(0) - condition->operand(1));
+    const std::uint64_t unknowns = Unsolved(s, difference);
+    if (unknowns == 0 || !Analytic(difference)) {
+        return false;
+    }
+    Context& ctx = difference->context();
+    for (int j = 0; j < 64; ++j) {
+        if (((unknowns >> j) & 1) && !IsZero(Simplify(Differentiate(difference, ctx.Uniform(j))))) {
+            return true;
+        }
+    }
+    return false;
+}
+
+// Whether the side of a select on `condition` (then: taken = true) is reached only on a set of
+// measure zero.
+bool NullSide(const InversionState& s, Expr condition, bool taken) {
+    if (condition->Is(NodeKind::Not)) {
+        return NullSide(s, condition->operand(0), !taken);
+    }
+    if (condition->Is(NodeKind::Ne)) {
+        return NullSide(s, Eq(condition->operand(0), condition->operand(1)), !taken);
+    }
+    return taken && HoldsOnNullSet(s, condition);
+}
+
 } // namespace
 
 // select(c, a, b) = x: both sides are alternatives (piecewise hoisting), taken consistently in
@@ -62,6 +113,7 @@ PatternResult Piecewise(const InversionState& s) {
         States next;
         for (const Replacements* side : {&thenSide, &elseSide}) {
             InversionState n = s;
+            n.negligible = s.negligible || NullSide(s, condition, side == &thenSide);
             for (Equation& e : n.equations) {
                 e.lhs = Substitute(e.lhs, *side);
                 if (e.lhs->shape().IsScalar()) {

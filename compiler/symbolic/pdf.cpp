@@ -2,6 +2,7 @@
 
 #include "symbolic/context.h"
 #include "symbolic/ops.h"
+#include "symbolic/range.h"
 #include "symbolic/simplify.h"
 #include "symbolic/substitute.h"
 
@@ -23,13 +24,27 @@ Expr SquaredNorm(Expr v) {
 } // namespace
 
 Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage,
-                  const GuardTolerance& tolerance) {
+                  const GuardTolerance& tolerance, bool sole) {
     Context& ctx = output->context();
     Expr zero = ctx.Literal(0);
     Expr one = ctx.Literal(1);
     Expr guard = ctx.Bool(true);
     for (Expr u : preimage.u) {
-        guard = And(guard, And(Le(zero, u), Lt(u, one)));
+        guard = And(guard, And(Le(zero, u), sole ? Le(u, one) : Lt(u, one)));
+    }
+    // Sign conditions from the image's bounds: near a sign boundary (z -> 0 on a hemisphere)
+    // a mirrored point passes any relative tolerance, so the sign is checked exactly.
+    RangeAnalysis ranges;
+    const int components = output->shape().IsScalar() ? 1 : output->shape().rows;
+    for (int i = 0; i < components; ++i) {
+        Expr c = output->shape().IsScalar() ? output : Simplify(Index(output, i));
+        Expr x = output->shape().IsScalar() ? point : Index(point, i);
+        const Interval bounds = ranges.Of(c);
+        if (bounds.IsNonNegative()) {
+            guard = And(guard, Le(zero, x));
+        } else if (bounds.IsNonPositive()) {
+            guard = And(guard, Le(x, zero));
+        }
     }
     Expr residual = Substitute(output, Binding(ctx, preimage)) - point;
     return Simplify(And(guard, Le(SquaredNorm(residual),
@@ -55,7 +70,9 @@ PdfForm AssemblePdf(Expr output, Expr point, const Density& density, const Inver
     std::vector<Expr> terms;
     for (const Preimage& p : inverse.preimages) {
         Expr value = Simplify(Substitute(density.factor, Binding(ctx, p)) * density.pointFactor);
-        terms.push_back(Select(ForwardGuard(output, point, p, tolerance), value, ctx.Literal(0)));
+        const bool sole = inverse.preimages.size() == 1;
+        terms.push_back(
+            Select(ForwardGuard(output, point, p, tolerance, sole), value, ctx.Literal(0)));
         form.densities.push_back(RewriteForAccuracy(value));
     }
     form.pdf = RewriteForAccuracy(terms.empty() ? ctx.Literal(0) : Simplify(Add(terms)));

@@ -22,17 +22,23 @@ struct PdfForm {
 };
 
 // The relative tolerance of the forward guard's round trip, by the precision the pdf will be
-// evaluated in: far above that precision's round-trip error (~1e-15 in double, ~1e-6 in
-// float) and far below the distance of any other branch's image.
+// evaluated in: far above that precision's round-trip error, including where the inverse is
+// ill-conditioned (z from x and y near the horizon: ~1e-12 in double, ~4e-4 in float at the
+// most grazing float sample), and far below the distance of any other branch's image away
+// from the sign boundaries, which the guard's sign conditions handle exactly.
 struct GuardTolerance {
     Rational squared;
     static GuardTolerance Double() { return {Rational(1, 100000000000000)}; } // (1e-7)^2
-    static GuardTolerance Float() { return {Rational(1, 10000000000)}; }      // (1e-5)^2
+    static GuardTolerance Float() { return {Rational(1, 1000000)}; }          // (1e-3)^2
 };
 
-// 0 <= u_j < 1 for every j, and |f(u) - x|^2 <= tol^2 (1 + |x|^2).
+// 0 <= u_j < 1 for every j (0 <= u_j <= 1 for the sole preimage of a strategy, which no
+// other candidate can double at the boundary; a rounded preimage of a valid point may land
+// on 1, as x^2 + y^2 does in float at the most grazing directions); x_i >= 0 (or <= 0) for each
+// output component that is never negative (positive) over the unit cube, which makes a hemisphere's
+// density exactly 0 below its horizon however close; and |f(u) - x|^2 <= tol^2 (1 + |x|^2).
 Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage,
-                  const GuardTolerance& tolerance = GuardTolerance::Double());
+                  const GuardTolerance& tolerance = GuardTolerance::Double(), bool sole = false);
 
 Result<PdfForm> DerivePdf(Expr output, Expr point,
                           const GuardTolerance& tolerance = GuardTolerance::Double());

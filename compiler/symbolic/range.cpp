@@ -81,6 +81,31 @@ Interval RangeAnalysis::Of(Expr e) {
     return r;
 }
 
+Interval RangeAnalysis::Narrowed(Expr condition, bool holds, Expr e) {
+    const bool lt = condition->Is(NodeKind::Lt) || condition->Is(NodeKind::Le);
+    if (!lt) {
+        return Of(e);
+    }
+    Expr a = condition->operand(0);
+    Expr b = condition->operand(1);
+    const Interval ra = Of(a);
+    const Interval rb = Of(b);
+    RangeAnalysis narrowed;
+    // a <= b bounds a above by b's maximum and b below by a's minimum; a >= b the converse.
+    if (holds) {
+        narrowed.memo_[a.get()] = {ra.lo, std::min(ra.hi, rb.hi)};
+        narrowed.memo_[b.get()] = {std::max(rb.lo, ra.lo), rb.hi};
+    } else {
+        narrowed.memo_[a.get()] = {std::max(ra.lo, rb.lo), ra.hi};
+        narrowed.memo_[b.get()] = {rb.lo, std::min(rb.hi, ra.hi)};
+    }
+    if (narrowed.memo_[a.get()].lo > narrowed.memo_[a.get()].hi
+        || narrowed.memo_[b.get()].lo > narrowed.memo_[b.get()].hi) {
+        return Of(e); // the side is never taken; keep the plain bound rather than an empty one
+    }
+    return narrowed.Of(e);
+}
+
 Interval RangeAnalysis::Compute(Expr e) {
     const auto op = [&](std::size_t i) { return Of(e->operand(i)); };
     constexpr double pi = std::numbers::pi;
@@ -145,8 +170,13 @@ Interval RangeAnalysis::Compute(Expr e) {
         return {std::min(op(0).lo, op(1).lo), std::min(op(0).hi, op(1).hi)};
     case NodeKind::Max:
         return {std::max(op(0).lo, op(1).lo), std::max(op(0).hi, op(1).hi)};
-    case NodeKind::Select:
-        return {std::min(op(1).lo, op(2).lo), std::max(op(1).hi, op(2).hi)};
+    case NodeKind::Select: {
+        // Each side is bounded where it is taken: in select(a < b, s, t), s sees a <= b and t
+        // sees a >= b (closed bounds, as everywhere here).
+        Interval taken = Narrowed(e->operand(0), true, e->operand(1));
+        Interval other = Narrowed(e->operand(0), false, e->operand(2));
+        return {std::min(taken.lo, other.lo), std::max(taken.hi, other.hi)};
+    }
     case NodeKind::Dot:
         return e->operand(0) == e->operand(1) ? Interval{0, kInf} : kAll;
     default:

@@ -32,6 +32,8 @@ public:
 
 private:
     Interval Compute(Expr e);
+    // The bound of e where `condition` holds (or not), for the sides of a select.
+    Interval Narrowed(Expr condition, bool holds, Expr e);
     std::unordered_map<const Node*, Interval> memo_;
 };
 

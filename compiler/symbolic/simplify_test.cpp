@@ -67,6 +67,8 @@ const std::vector<Example> kExamples = {
     {"mul-tan", [](Names& n) { return Sin(n.u0) / Cos(n.u0); }, "tan(u0)"},
     {"mul-select", [](Names& n) { return Select(n.c, n.u0, n.L(2)) * Select(n.c, n.u1, n.a); }, "select(u0 < u1, u0 * u1, 2 * a)"},
     {"mul-literal-select", [](Names& n) { return -Select(n.q, n.a, n.u0); }, "select(q, -a, -u0)"},
+    {"sin-period", [](Names& n) { return Sin(n.u0 + 2 * n.ctx.Pi()); }, "sin(u0)"},
+    {"cos-period", [](Names& n) { return Cos(n.u0 - 4 * n.ctx.Pi()); }, "cos(u0)"},
     {"mul-polar-x", [](Names& n) { return Sqrt(Pow(n.a, n.L(2)) + Pow(n.b, n.L(2))) * Cos(Atan2(n.b, n.a)); }, "a"},
     {"mul-polar-y", [](Names& n) { return Sqrt(Pow(n.a, n.L(2)) + Pow(n.b, n.L(2))) * Sin(Atan2(n.b, n.a)); }, "b"},
     {"mul-scale-vector", [](Names& n) { return n.u0 * n.Vec(n.L(1), n.u1, n.a); }, "vec3(u0, u0 * u1, u0 * a)"},

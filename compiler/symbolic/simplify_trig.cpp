@@ -22,6 +22,12 @@ auto Within(double lo, double hi) {
 
 constexpr double kPi = std::numbers::pi;
 
+// c0 is an even integer: c0 * pi is a whole number of turns.
+bool WholeTurns(const RuleInput& in) {
+    const Rational& c = in.Value(kC0);
+    return c.IsInteger() && c.num() % 2 == 0;
+}
+
 } // namespace
 
 const RuleTable& TrigRules() {
@@ -44,6 +50,9 @@ const RuleTable& TrigRules() {
         Rewrite("asin-odd", Asin(p.c0 * p.x), -Asin(-p.c0 * p.x), Rounding).When(NegativeLiteral),
         Rewrite("atan-odd", Atan(p.c0 * p.x), -Atan(-p.c0 * p.x), Rounding).When(NegativeLiteral),
         // A function of its inverse is the identity wherever the inverse is defined.
+        // Whole turns: sin and cos have period 2 pi (x + 2 pi rounds, so only Rounding).
+        Rewrite("sin-period", Sin(p.x + p.c0 * p.ctx.Pi()), Sin(p.x), Rounding).When(WholeTurns),
+        Rewrite("cos-period", Cos(p.x + p.c0 * p.ctx.Pi()), Cos(p.x), Rounding).When(WholeTurns),
         Rewrite("sin-asin", Sin(Asin(p.x)), p.x, Rounding),
         Rewrite("cos-acos", Cos(Acos(p.x)), p.x, Rounding),
         Rewrite("tan-atan", Tan(Atan(p.x)), p.x, Rounding),

@@ -25,3 +25,20 @@ add_executable(stats-tests
     planar_test.cpp)
 target_link_libraries(stats-tests PRIVATE aether_stats aether_catch_main aether_warnings)
 catch_discover_tests(stats-tests TEST_PREFIX "stats: ")
+
+# The standard library compiled by aethc, in both precisions, through the same checks.
+set(aether_stats_stdlib
+    ${PROJECT_SOURCE_DIR}/stdlib/sampling/disk.aeth
+    ${PROJECT_SOURCE_DIR}/stdlib/sampling/hemisphere.aeth
+    ${PROJECT_SOURCE_DIR}/stdlib/sampling/sphere.aeth
+    ${PROJECT_SOURCE_DIR}/stdlib/sampling/triangle.aeth)
+foreach(precision f32 f64)
+    aeth_add_library(aether_stats_stdlib_${precision} SOURCES ${aether_stats_stdlib}
+        PRECISION ${precision} NAMESPACE aeth::generated)
+    # Generated code must compile warning-free under the project's warnings.
+    target_link_libraries(aether_stats_stdlib_${precision} PRIVATE aether_warnings)
+    add_executable(stats-generated-${precision} generated_test.cpp)
+    target_link_libraries(stats-generated-${precision} PRIVATE aether_stats aether_catch_main
+        aether_warnings aether_stats_stdlib_${precision})
+    catch_discover_tests(stats-generated-${precision} TEST_PREFIX "stats ${precision}: ")
+endforeach()

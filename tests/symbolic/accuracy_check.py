@@ -50,6 +50,7 @@ NAMESPACE = {
     "cos": mpmath.cos, "tan": mpmath.tan, "asin": mpmath.asin, "acos": mpmath.acos,
     "atan": mpmath.atan, "atan2": mpmath.atan2, "abs": abs, "min": min, "max": max,
     "expm1": mpmath.expm1, "log1p": mpmath.log1p,
+    "select": lambda c, a, b: a if c else b,
 }
 
 

@@ -231,8 +231,8 @@ void EmitInvert(const StrategyKernel& s, Precision precision, std::string& out) 
     std::vector<Expr> guards;
     std::vector<std::vector<Expr>> preimages;
     for (const symbolic::Preimage& p : s.form.inverse.preimages) {
-        const Expr guard =
-            Prepare(scalars.Scalar(symbolic::ForwardGuard(s.output, s.point, p, tolerance)));
+        const Expr guard = Prepare(scalars.Scalar(symbolic::ForwardGuard(
+            s.output, s.point, p, tolerance, s.form.inverse.preimages.size() == 1)));
         if (guard->IsLiteral(symbolic::Rational(0))) {
             continue; // a branch no point reaches (u outside the unit cube)
         }

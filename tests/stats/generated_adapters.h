@@ -1,0 +1,83 @@
+// Code that aethc generated for the standard library, seen as the harness's strategies: the
+// generated Sample/PDF/Invert of either precision, converted to and from double at the edges.
+#pragma once
+
+#include "strategy_under_test.h"
+
+#include <string>
+#include <utility>
+
+namespace aether::stats::generated {
+
+template <class V>
+Vec3d ToDouble3(const V& v) {
+    return {double(v.x), double(v.y), double(v.z)};
+}
+template <class V>
+Vec2d ToDouble2(const V& v) {
+    return {double(v.x), double(v.y)};
+}
+
+// `sample(u)`, `pdf(x)` and `invert(x, u*)` call the generated functions with the strategy's
+// parameters bound; Float is the generated code's scalar type, V2/V3 its vectors.
+template <class Float, class V2, class V3, class Sample, class Pdf, class Invert>
+DirectionStrategy Direction(std::string name, Sample sample, Pdf pdf, Invert invert) {
+    DirectionStrategy s;
+    s.name = std::move(name);
+    s.sample = [sample](Vec2d u) -> std::optional<DirectionSample> {
+        const auto r = sample(V2{Float(u.x), Float(u.y)});
+        return DirectionSample{ToDouble3(r.x), double(r.pdf)};
+    };
+    s.pdf = [pdf](Vec3d x) { return double(pdf(V3{Float(x.x), Float(x.y), Float(x.z)})); };
+    s.invert = [invert](Vec3d x, Vec2d* u) {
+        V2 preimages[kMaxPreimages];
+        const int n = invert(V3{Float(x.x), Float(x.y), Float(x.z)}, preimages);
+        for (int i = 0; i < n; ++i) {
+            u[i] = ToDouble2(preimages[i]);
+        }
+        return n;
+    };
+    return s;
+}
+
+template <class Float, class V2, class Sample, class Pdf, class Invert>
+PlanarStrategy Planar(std::string name, Sample sample, Pdf pdf, Invert invert) {
+    PlanarStrategy s;
+    s.name = std::move(name);
+    s.sample = [sample](Vec2d u) -> std::optional<PlanarSample> {
+        const auto r = sample(V2{Float(u.x), Float(u.y)});
+        return PlanarSample{ToDouble2(r.x), double(r.pdf)};
+    };
+    s.pdf = [pdf](Vec2d p) { return double(pdf(V2{Float(p.x), Float(p.y)})); };
+    s.invert = [invert](Vec2d p, Vec2d* u) {
+        V2 preimages[kMaxPreimages];
+        const int n = invert(V2{Float(p.x), Float(p.y)}, preimages);
+        for (int i = 0; i < n; ++i) {
+            u[i] = ToDouble2(preimages[i]);
+        }
+        return n;
+    };
+    return s;
+}
+
+template <class Float, class V2, class V3, class Sample, class Pdf, class Invert>
+AreaStrategy Area(std::string name, Sample sample, Pdf pdf, Invert invert) {
+    AreaStrategy s;
+    s.name = std::move(name);
+    s.sample = [sample](Vec2d u) -> std::optional<AreaSample> {
+        const auto r = sample(V2{Float(u.x), Float(u.y)});
+        return AreaSample{ToDouble3(r.x), double(r.pdf)};
+    };
+    s.pdf = [pdf](Vec3d p) { return double(pdf(V3{Float(p.x), Float(p.y), Float(p.z)})); };
+    s.invert = [invert](Vec3d p, Vec2d* u) {
+        V2 preimages[kMaxPreimages];
+        const int n = invert(V3{Float(p.x), Float(p.y), Float(p.z)}, preimages);
+        for (int i = 0; i < n; ++i) {
+            u[i] = ToDouble2(preimages[i]);
+        }
+        return n;
+    };
+    return s;
+}
+
+} // namespace aether::stats::generated
