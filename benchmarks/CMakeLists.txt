@@ -12,3 +12,12 @@ aether_add_benchmark(bench_embree_throughput SOURCES embree_throughput_bench.cpp
 target_compile_definitions(bench_embree_throughput PRIVATE
     AETHER_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 aether_add_benchmark(bench_symbolic SOURCES symbolic_bench.cpp DEPENDS aether_symbolic_catalog)
+
+# Generated strategies against the same closed forms written by hand.
+aeth_add_library(aether_bench_stdlib PRECISION f32 NAMESPACE aeth::generated
+    SOURCES
+        ${PROJECT_SOURCE_DIR}/stdlib/sampling/hemisphere.aeth
+        ${PROJECT_SOURCE_DIR}/stdlib/sampling/triangle.aeth
+        ${PROJECT_SOURCE_DIR}/stdlib/bsdf/microfacet.aeth)
+aether_add_benchmark(bench_sampling SOURCES sampling_bench.cpp hand_written_sampling.cpp
+    DEPENDS aether_bench_stdlib)

@@ -37,6 +37,14 @@ const RuleTable& AddRules() {
             "add-zero", p.x + p.y, [](const RuleInput& in) { return in[kX]; }, Exact)
             .When([](const RuleInput& in) { return IsZero(in[kY]); }),
         // x + x and 2x are the same double (scaling by 2 is exact).
+        // The round trip of a polar pair: (x, y) = h (cos a, sin a) with h = hypot(x, y) and
+        // a = atan2(y, x), so (r cos a - x)^2 + (r sin a - y)^2 = (r - h)^2 (cos^2 + sin^2).
+        // Also where x = y = 0 (a = 0, both sides r^2).
+        Rewrite("add-polar-residual",
+                Pow(p.z * Cos(Atan2(p.y, p.x)) - p.x, p.Lit(2))
+                    + Pow(p.z * Sin(Atan2(p.y, p.x)) - p.y, p.Lit(2)),
+                Pow(p.z - Pow(Pow(p.x, p.Lit(2)) + Pow(p.y, p.Lit(2)), p.Lit(1, 2)), p.Lit(2)),
+                Rounding),
         Rewrite("add-self", p.x + p.x, p.Lit(2) * p.x, Exact),
         // Collecting like terms: (c + 1)x rounds once where x + cx rounds twice.
         Rewrite("add-like-term", p.x + p.c0 * p.x, (p.c0 + 1) * p.x, Rounding),

@@ -305,8 +305,12 @@ ExpressionEmitter::Text ExpressionEmitter::EmitMul(Expr e) {
         }
         if (f->Is(NodeKind::Pow) && IsNegative(f->operand(1))) {
             const Rational power = symbolic::Negate(f->operand(1)->value());
-            Text d = power == Rational(1) ? EmitNode(f->operand(0))
-                                          : EmitPow(f->operand(0), f->context().Literal(power));
+            // A reciprocal used more than once: its base is computed once (the Pow node, not
+            // the base, is what the use count saw).
+            Text d = power == Rational(1)
+                         ? (uses_[f.get()] > 1 ? Text{Atom(f->operand(0)), kAtomic}
+                                               : EmitNode(f->operand(0)))
+                         : EmitPow(f->operand(0), f->context().Literal(power));
             append(denominator, d.precedence <= kMultiplicative ? "(" + d.text + ")" : d.text);
             ++denominatorFactors;
             continue;

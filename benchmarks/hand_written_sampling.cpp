@@ -1,0 +1,80 @@
+#include "hand_written_sampling.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace aether::bench {
+
+using rt::Vec2f;
+using rt::Vec3f;
+
+namespace {
+
+constexpr float kPi = std::numbers::pi_v<float>;
+
+Vec3f FromSpherical(float cosTheta, float phi) {
+    const float sinTheta = std::sqrt(std::fmax(0.0f, 1 - cosTheta * cosTheta));
+    return {sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta};
+}
+
+} // namespace
+
+DirectionSample SampleCosineHemisphere(Vec2f u) {
+    const float r = std::sqrt(u.x);
+    const float phi = 2 * kPi * u.y;
+    const float z = std::sqrt(std::fmax(0.0f, 1 - u.x));
+    return {{r * std::cos(phi), r * std::sin(phi), z}, z / kPi};
+}
+
+float CosineHemispherePDF(Vec3f x) {
+    return x.z > 0 ? x.z / kPi : 0;
+}
+
+DirectionSample SampleUniformTriangle(Vec2f u, Vec3f p0, Vec3f p1, Vec3f p2) {
+    const float s = std::sqrt(u.x);
+    const float b1 = 1 - s;
+    const float b2 = u.y * s;
+    const Vec3f p = p0 * (1 - b1 - b2) + p1 * b1 + p2 * b2;
+    return {p, 2 / Length(Cross(p1 - p0, p2 - p0))};
+}
+
+float UniformTrianglePDF(Vec3f, Vec3f p0, Vec3f p1, Vec3f p2) {
+    return 2 / Length(Cross(p1 - p0, p2 - p0));
+}
+
+// D(h) cos(theta_h) for Beckmann: exp(-tan^2 / alpha^2) / (pi alpha^2 cos^3).
+float BeckmannNormalPDF(Vec3f h, float alpha) {
+    const float cos2 = h.z * h.z;
+    if (h.z <= 0) {
+        return 0;
+    }
+    const float tan2 = (1 - cos2) / cos2;
+    return std::exp(-tan2 / (alpha * alpha)) / (kPi * alpha * alpha * cos2 * h.z);
+}
+
+DirectionSample SampleBeckmannNormal(Vec2f u, float alpha) {
+    const float tan2 = -alpha * alpha * std::log1p(-u.x);
+    const float cosTheta = 1 / std::sqrt(1 + tan2);
+    const Vec3f h = FromSpherical(cosTheta, 2 * kPi * u.y);
+    return {h, BeckmannNormalPDF(h, alpha)};
+}
+
+// D(h) cos(theta_h) for GGX: alpha^2 / (pi cos^3 (alpha^2 + tan^2)^2 cos^4) simplified.
+float GGXNormalPDF(Vec3f h, float alpha) {
+    if (h.z <= 0) {
+        return 0;
+    }
+    const float cos2 = h.z * h.z;
+    const float a2 = alpha * alpha;
+    const float d = cos2 * (a2 - 1) + 1;
+    return a2 * h.z / (kPi * d * d);
+}
+
+DirectionSample SampleGGXNormal(Vec2f u, float alpha) {
+    const float tan2 = alpha * alpha * u.x / (1 - u.x);
+    const float cosTheta = 1 / std::sqrt(1 + tan2);
+    const Vec3f h = FromSpherical(cosTheta, 2 * kPi * u.y);
+    return {h, GGXNormalPDF(h, alpha)};
+}
+
+} // namespace aether::bench

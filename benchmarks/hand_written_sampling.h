@@ -1,0 +1,26 @@
+// Closed-form Sample/PDF pairs written by hand the way pbrt-v4 writes them, compiled in their
+// own translation unit like the generated code they are compared with (so both pay one call).
+#pragma once
+
+#include "math/vector.h"
+
+namespace aether::bench {
+
+struct DirectionSample {
+    rt::Vec3f x;
+    float pdf;
+};
+
+DirectionSample SampleCosineHemisphere(rt::Vec2f u);
+float CosineHemispherePDF(rt::Vec3f x);
+
+DirectionSample SampleUniformTriangle(rt::Vec2f u, rt::Vec3f p0, rt::Vec3f p1, rt::Vec3f p2);
+float UniformTrianglePDF(rt::Vec3f x, rt::Vec3f p0, rt::Vec3f p1, rt::Vec3f p2);
+
+DirectionSample SampleBeckmannNormal(rt::Vec2f u, float alpha);
+float BeckmannNormalPDF(rt::Vec3f h, float alpha);
+
+DirectionSample SampleGGXNormal(rt::Vec2f u, float alpha);
+float GGXNormalPDF(rt::Vec3f h, float alpha);
+
+} // namespace aether::bench

@@ -1,0 +1,109 @@
+// Generated strategies (aethc compile of the standard library, f32) against the same closed
+// forms written by hand (hand_written_sampling.cpp): one Sample and one PDF at the sampled
+// point per iteration, over a fixed table of uniform samples. Report "generated / hand-written"
+// time per pair for each strategy.
+#include "hand_written_sampling.h"
+
+#include "hemisphere.h"
+#include "microfacet.h"
+#include "triangle.h"
+
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+namespace {
+
+using aether::rt::Vec2f;
+using aether::rt::Vec3f;
+namespace gen = aeth::generated;
+namespace hand = aether::bench;
+
+const std::vector<Vec2f>& Uniforms() {
+    static const std::vector<Vec2f> u = [] {
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<float> d(0, 1);
+        std::vector<Vec2f> v(4096);
+        for (Vec2f& x : v) {
+            x = {d(rng), d(rng)};
+        }
+        return v;
+    }();
+    return u;
+}
+
+const Vec3f kP0{0.3f, -1.2f, 2}, kP1{2.5f, 0.4f, 1.1f}, kP2{-0.7f, 1.9f, 3.3f};
+constexpr float kAlpha = 0.3f;
+
+template <class Pair> void Run(benchmark::State& state, Pair pair) {
+    const std::vector<Vec2f>& u = Uniforms();
+    float sum = 0;
+    for (auto _ : state) {
+        for (const Vec2f& v : u) {
+            sum += pair(v);
+        }
+        benchmark::DoNotOptimize(sum);
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(u.size()));
+}
+
+void BM_CosineHemisphere_Generated(benchmark::State& s) {
+    Run(s, [](Vec2f u) {
+        const auto r = gen::SampleCosineHemisphere(u);
+        return r.pdf + gen::CosineHemispherePDF(r.x);
+    });
+}
+void BM_CosineHemisphere_HandWritten(benchmark::State& s) {
+    Run(s, [](Vec2f u) {
+        const auto r = hand::SampleCosineHemisphere(u);
+        return r.pdf + hand::CosineHemispherePDF(r.x);
+    });
+}
+void BM_UniformTriangle_Generated(benchmark::State& s) {
+    Run(s, [](Vec2f u) {
+        const auto r = gen::SampleUniformTriangle(u, kP0, kP1, kP2);
+        return r.pdf + gen::UniformTrianglePDF(r.x, kP0, kP1, kP2);
+    });
+}
+void BM_UniformTriangle_HandWritten(benchmark::State& s) {
+    Run(s, [](Vec2f u) {
+        const auto r = hand::SampleUniformTriangle(u, kP0, kP1, kP2);
+        return r.pdf + hand::UniformTrianglePDF(r.x, kP0, kP1, kP2);
+    });
+}
+void BM_BeckmannNormal_Generated(benchmark::State& s) {
+    Run(s, [](Vec2f u) {
+        const auto r = gen::SampleBeckmannNormal(u, kAlpha);
+        return r.pdf + gen::BeckmannNormalPDF(r.x, kAlpha);
+    });
+}
+void BM_BeckmannNormal_HandWritten(benchmark::State& s) {
+    Run(s, [](Vec2f u) {
+        const auto r = hand::SampleBeckmannNormal(u, kAlpha);
+        return r.pdf + hand::BeckmannNormalPDF(r.x, kAlpha);
+    });
+}
+void BM_GGXNormal_Generated(benchmark::State& s) {
+    Run(s, [](Vec2f u) {
+        const auto r = gen::SampleGgxNormal(u, kAlpha);
+        return r.pdf + gen::GgxNormalPDF(r.x, kAlpha);
+    });
+}
+void BM_GGXNormal_HandWritten(benchmark::State& s) {
+    Run(s, [](Vec2f u) {
+        const auto r = hand::SampleGGXNormal(u, kAlpha);
+        return r.pdf + hand::GGXNormalPDF(r.x, kAlpha);
+    });
+}
+
+} // namespace
+
+BENCHMARK(BM_CosineHemisphere_Generated);
+BENCHMARK(BM_CosineHemisphere_HandWritten);
+BENCHMARK(BM_UniformTriangle_Generated);
+BENCHMARK(BM_UniformTriangle_HandWritten);
+BENCHMARK(BM_BeckmannNormal_Generated);
+BENCHMARK(BM_BeckmannNormal_HandWritten);
+BENCHMARK(BM_GGXNormal_Generated);
+BENCHMARK(BM_GGXNormal_HandWritten);
