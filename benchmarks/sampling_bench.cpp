@@ -3,7 +3,6 @@
 // point per iteration, over a fixed table of uniform samples. Report "generated / hand-written"
 // time per pair for each strategy.
 #include "hand_written_sampling.h"
-
 #include "hemisphere.h"
 #include "microfacet.h"
 #include "triangle.h"
@@ -36,7 +35,8 @@ const std::vector<Vec2f>& Uniforms() {
 const Vec3f kP0{0.3f, -1.2f, 2}, kP1{2.5f, 0.4f, 1.1f}, kP2{-0.7f, 1.9f, 3.3f};
 constexpr float kAlpha = 0.3f;
 
-template <class Pair> void Run(benchmark::State& state, Pair pair) {
+template <class Pair>
+void Run(benchmark::State& state, Pair pair) {
     const std::vector<Vec2f>& u = Uniforms();
     float sum = 0;
     for (auto _ : state) {

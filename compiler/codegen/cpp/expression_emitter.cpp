@@ -307,10 +307,9 @@ ExpressionEmitter::Text ExpressionEmitter::EmitMul(Expr e) {
             const Rational power = symbolic::Negate(f->operand(1)->value());
             // A reciprocal used more than once: its base is computed once (the Pow node, not
             // the base, is what the use count saw).
-            Text d = power == Rational(1)
-                         ? (uses_[f.get()] > 1 ? Text{Atom(f->operand(0)), kAtomic}
-                                               : EmitNode(f->operand(0)))
-                         : EmitPow(f->operand(0), f->context().Literal(power));
+            Text d = power == Rational(1) ? (uses_[f.get()] > 1 ? Text{Atom(f->operand(0)), kAtomic}
+                                                                : EmitNode(f->operand(0)))
+                                          : EmitPow(f->operand(0), f->context().Literal(power));
             append(denominator, d.precedence <= kMultiplicative ? "(" + d.text + ")" : d.text);
             ++denominatorFactors;
             continue;
