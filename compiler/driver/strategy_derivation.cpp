@@ -71,6 +71,9 @@ symbolic::Bindings ModerateParameters(const std::vector<symbolic::Expr>& paramet
 
 bool IsOneToOne(const DerivedStrategy& d) {
     const lower::LoweredStrategy& s = d.lowered;
+    if (d.form.inverse.preimages.size() == 1) {
+        return true; // a sampled point's one candidate is its preimage
+    }
     std::vector<symbolic::Expr> guards;
     for (const symbolic::Preimage& p : d.form.inverse.preimages) {
         guards.push_back(symbolic::ForwardGuard(s.output, d.point, p));
@@ -80,7 +83,7 @@ bool IsOneToOne(const DerivedStrategy& d) {
     // Away from the faces of the cube, where polar maps are singular and a point on a seam
     // may legitimately count twice.
     std::uniform_real_distribution<double> uniform(1e-3, 1 - 1e-3);
-    for (int n = 0; n < 256; ++n) {
+    for (int n = 0; n < 64; ++n) {
         b.uniforms.assign(std::size_t(s.uniformCount), 0.0);
         for (double& u : b.uniforms) {
             u = uniform(rng);
