@@ -28,17 +28,26 @@ catch_discover_tests(stats-tests TEST_PREFIX "stats: ")
 
 # The standard library compiled by aethc, in both precisions, through the same checks.
 set(aether_stats_stdlib
+    ${PROJECT_SOURCE_DIR}/stdlib/bsdf/blinn_phong.aeth
+    ${PROJECT_SOURCE_DIR}/stdlib/bsdf/microfacet.aeth
+    ${PROJECT_SOURCE_DIR}/stdlib/bsdf/phong.aeth
+    ${PROJECT_SOURCE_DIR}/stdlib/sampling/camera.aeth
     ${PROJECT_SOURCE_DIR}/stdlib/sampling/disk.aeth
     ${PROJECT_SOURCE_DIR}/stdlib/sampling/hemisphere.aeth
     ${PROJECT_SOURCE_DIR}/stdlib/sampling/sphere.aeth
+    ${PROJECT_SOURCE_DIR}/stdlib/sampling/sphere_light.aeth
     ${PROJECT_SOURCE_DIR}/stdlib/sampling/triangle.aeth)
 foreach(precision f32 f64)
     aeth_add_library(aether_stats_stdlib_${precision} SOURCES ${aether_stats_stdlib}
         PRECISION ${precision} NAMESPACE aeth::generated)
     # Generated code must compile warning-free under the project's warnings.
     target_link_libraries(aether_stats_stdlib_${precision} PRIVATE aether_warnings)
-    add_executable(stats-generated-${precision} generated_test.cpp)
+    add_executable(stats-generated-${precision} generated_bsdf_test.cpp generated_test.cpp)
     target_link_libraries(stats-generated-${precision} PRIVATE aether_stats aether_catch_main
         aether_warnings aether_stats_stdlib_${precision})
+    # Tags cases that fail in one precision only (generated_common.h).
+    string(TOUPPER ${precision} precision_upper)
+    target_compile_definitions(stats-generated-${precision} PRIVATE
+        AETHER_GENERATED_${precision_upper})
     catch_discover_tests(stats-generated-${precision} TEST_PREFIX "stats ${precision}: ")
 endforeach()

@@ -4,10 +4,16 @@
 
 #include "strategy_under_test.h"
 
+#include <algorithm>
 #include <string>
 #include <utility>
 
 namespace aether::stats::generated {
+
+// Room for the preimages of any generated inverter (the concentric disk's writes up to 12):
+// the harness's buffer holds kMaxPreimages, so at most that many are copied, and a count above
+// it is passed on for the harness to report.
+inline constexpr int kPreimageCapacity = 16;
 
 template <class V>
 Vec3d ToDouble3(const V& v) {
@@ -30,9 +36,9 @@ DirectionStrategy Direction(std::string name, Sample sample, Pdf pdf, Invert inv
     };
     s.pdf = [pdf](Vec3d x) { return double(pdf(V3{Float(x.x), Float(x.y), Float(x.z)})); };
     s.invert = [invert](Vec3d x, Vec2d* u) {
-        V2 preimages[kMaxPreimages];
+        V2 preimages[kPreimageCapacity];
         const int n = invert(V3{Float(x.x), Float(x.y), Float(x.z)}, preimages);
-        for (int i = 0; i < n; ++i) {
+        for (int i = 0; i < std::min(n, kMaxPreimages); ++i) {
             u[i] = ToDouble2(preimages[i]);
         }
         return n;
@@ -50,9 +56,9 @@ PlanarStrategy Planar(std::string name, Sample sample, Pdf pdf, Invert invert) {
     };
     s.pdf = [pdf](Vec2d p) { return double(pdf(V2{Float(p.x), Float(p.y)})); };
     s.invert = [invert](Vec2d p, Vec2d* u) {
-        V2 preimages[kMaxPreimages];
+        V2 preimages[kPreimageCapacity];
         const int n = invert(V2{Float(p.x), Float(p.y)}, preimages);
-        for (int i = 0; i < n; ++i) {
+        for (int i = 0; i < std::min(n, kMaxPreimages); ++i) {
             u[i] = ToDouble2(preimages[i]);
         }
         return n;
@@ -70,13 +76,48 @@ AreaStrategy Area(std::string name, Sample sample, Pdf pdf, Invert invert) {
     };
     s.pdf = [pdf](Vec3d p) { return double(pdf(V3{Float(p.x), Float(p.y), Float(p.z)})); };
     s.invert = [invert](Vec3d p, Vec2d* u) {
-        V2 preimages[kMaxPreimages];
+        V2 preimages[kPreimageCapacity];
         const int n = invert(V3{Float(p.x), Float(p.y), Float(p.z)}, preimages);
-        for (int i = 0; i < n; ++i) {
+        for (int i = 0; i < std::min(n, kMaxPreimages); ++i) {
             u[i] = ToDouble2(preimages[i]);
         }
         return n;
     };
+    return s;
+}
+
+// A point p on the sphere (center, radius) as the direction (p - center) / radius: the area
+// density times radius^2 is the density in solid angle on the unit sphere.
+inline DirectionStrategy SphereInDirections(const AreaStrategy& strategy, Vec3d center,
+                                            double radius) {
+    DirectionStrategy s;
+    s.name = strategy.name + " (directions from the centre)";
+    const double r2 = radius * radius;
+    s.sample = [=](Vec2d u) -> std::optional<DirectionSample> {
+        std::optional<AreaSample> a = strategy.sample(u);
+        if (!a)
+            return std::nullopt;
+        return DirectionSample{(1 / radius) * (a->p - center), a->pdf * r2};
+    };
+    s.pdf = [=](Vec3d d) { return strategy.pdf(center + radius * d) * r2; };
+    if (strategy.invert)
+        s.invert = [=](Vec3d d, Vec2d* u) { return strategy.invert(center + radius * d, u); };
+    return s;
+}
+
+// A point (x, y, 0) of the z = 0 plane as the planar point (x, y); the densities are the same.
+inline PlanarStrategy InPlaneZ0(const AreaStrategy& strategy) {
+    PlanarStrategy s;
+    s.name = strategy.name + " (z = 0 plane)";
+    s.sample = [=](Vec2d u) -> std::optional<PlanarSample> {
+        std::optional<AreaSample> a = strategy.sample(u);
+        if (!a)
+            return std::nullopt;
+        return PlanarSample{{a->p.x, a->p.y}, a->pdf};
+    };
+    s.pdf = [=](Vec2d p) { return strategy.pdf({p.x, p.y, 0}); };
+    if (strategy.invert)
+        s.invert = [=](Vec2d p, Vec2d* u) { return strategy.invert({p.x, p.y, 0}, u); };
     return s;
 }
 
