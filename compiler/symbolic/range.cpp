@@ -134,7 +134,8 @@ Interval RangeAnalysis::Compute(Expr e) {
         if (e->operand(1)->IsLiteral()) {
             return Power(op(0), e->operand(1)->value());
         }
-        return op(0).lo > 0 ? Interval{0, kInf} : kAll;
+        // A non-negative base to any power is non-negative (0^-k is +inf, still >= 0).
+        return op(0).lo >= 0 ? Interval{0, kInf} : kAll;
     case NodeKind::Exp:
         return Monotone(op(0), [](double x) { return std::exp(x); });
     case NodeKind::Log:

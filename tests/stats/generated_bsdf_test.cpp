@@ -136,9 +136,9 @@ TEST_CASE("generated Phong lobe") {
     for (const double n : {8.0, 100.0})
         RequirePhong(n, 121);
 }
-// n = 1: u.x = z^2 is also the image of -z, and the round trip's tolerance (1e-14 in f64, 1e-6
-// in f32, on the squared distance) accepts -z near the horizon: pdf = |z| / pi below it.
-TEST_CASE("generated Phong lobe, n = 1", "[!mayfail]") {
+// n = 1: u.x = z^2 is also the image of -z, which a round-trip tolerance accepts near the
+// horizon; the guard's sign condition z >= 0 (z = u0^(1/(n+1)) is non-negative) rejects it.
+TEST_CASE("generated Phong lobe, n = 1") {
     RequirePhong(1, 122);
 }
 
