@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cctype>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -90,7 +91,6 @@ ExitCode RunCompile(const CompileOptions& opts, std::ostream& err) {
         return code;
     };
     if (opts.emit == "llvm") {
-        finish(ExitCode::Success);
         return NotImplemented("compile --emit llvm", err);
     }
     const sema::LoadOptions load{ModuleSearchPath(opts.includeDirs), {}, true};

@@ -1,12 +1,9 @@
 #include "driver/strategy_derivation.h"
 
 #include "lower/derivation.h"
-#include "symbolic/evaluate.h"
 #include "symbolic/printer.h"
 
-#include <cmath>
 #include <cstdio>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -36,68 +33,6 @@ std::string PointName(const frontend::StrategyItem& s) {
         }
     }
     return name;
-}
-
-// Moderate, distinct parameter values: scalars 0.5, 0.6, ...; vectors that differ per
-// parameter (so that triangle vertices are not all one point), normalised when declared unit;
-// the identity for frames.
-symbolic::Bindings ModerateParameters(const std::vector<symbolic::Expr>& parameters) {
-    symbolic::Bindings b;
-    for (std::size_t k = 0; k < parameters.size(); ++k) {
-        const symbolic::Expr p = parameters[k];
-        symbolic::Value v{p->shape(), {}};
-        const int n = p->shape().Size();
-        double norm2 = 0;
-        for (int i = 0; i < n; ++i) {
-            if (p->shape().IsMatrix()) {
-                v[i] = i % (p->shape().rows + 1) == 0 ? 1.0 : 0.0;
-            } else {
-                v[i] = 0.3 + 0.1 * double(i) + ((std::size_t(i) + k) % 3 == 0 ? 0.6 : 0.0);
-                norm2 += v[i] * v[i];
-            }
-        }
-        if (p->shape().IsVector() && p->payload().orthonormal) {
-            for (int i = 0; i < n; ++i) {
-                v[i] /= std::sqrt(norm2);
-            }
-        }
-        if (p->shape().IsScalar()) {
-            v[0] = 0.5 + 0.1 * double(k);
-        }
-        b.parameters.emplace(p->name(), v);
-    }
-    return b;
-}
-
-bool IsOneToOne(const DerivedStrategy& d) {
-    const lower::LoweredStrategy& s = d.lowered;
-    if (d.form.inverse.preimages.size() == 1) {
-        return true; // a sampled point's one candidate is its preimage
-    }
-    std::vector<symbolic::Expr> guards;
-    for (const symbolic::Preimage& p : d.form.inverse.preimages) {
-        guards.push_back(symbolic::ForwardGuard(s.output, d.point, p));
-    }
-    symbolic::Bindings b = ModerateParameters(s.parameters);
-    std::mt19937_64 rng(20261213);
-    // Away from the faces of the cube, where polar maps are singular and a point on a seam
-    // may legitimately count twice.
-    std::uniform_real_distribution<double> uniform(1e-3, 1 - 1e-3);
-    for (int n = 0; n < 64; ++n) {
-        b.uniforms.assign(std::size_t(s.uniformCount), 0.0);
-        for (double& u : b.uniforms) {
-            u = uniform(rng);
-        }
-        b.parameters.insert_or_assign(d.point->name(), symbolic::Evaluate(s.output, b));
-        int valid = 0;
-        for (symbolic::Expr g : guards) {
-            valid += symbolic::EvaluateScalar(g, b) != 0;
-        }
-        if (valid != 1) {
-            return false;
-        }
-    }
-    return true;
 }
 
 } // namespace
@@ -130,15 +65,7 @@ std::optional<DerivedStrategy> DeriveStrategy(const frontend::StrategyItem& stra
                              + " it gives " + Tuple(bad->back));
             return std::nullopt;
         }
-        symbolic::Result<symbolic::Density> density =
-            symbolic::DeriveDensity(s.output, result.point);
-        if (density) {
-            derived.emplace(symbolic::AssemblePdf(
-                s.output, result.point, *density,
-                symbolic::Inverse{{symbolic::Preimage{u}}, {"user-supplied"}}, tolerance));
-        } else {
-            derived.emplace(density.error());
-        }
+        derived.emplace(lower::PdfWithInverse(s.output, result.point, u, tolerance));
     } else {
         derived.emplace(symbolic::DerivePdf(s.output, result.point, tolerance));
     }
@@ -155,7 +82,7 @@ std::optional<DerivedStrategy> DeriveStrategy(const frontend::StrategyItem& stra
         return std::nullopt;
     }
     result.form = **derived;
-    result.oneToOne = IsOneToOne(result);
+    result.oneToOne = lower::IsOneToOne(result.lowered, result.point, result.form);
     return result;
 }
 

@@ -18,10 +18,7 @@ struct DerivedStrategy {
     lower::LoweredStrategy lowered;
     symbolic::Expr point; // the parameter standing for the query point of pdf and inverse
     symbolic::PdfForm form;
-    // Whether every point the strategy samples has exactly one preimage, so that the Jacobian
-    // density at the sample is the pdf there (a mixture's is not: its branches overlap).
-    // Established at seeded samples, with the parameters at fixed moderate values.
-    bool oneToOne = false;
+    bool oneToOne = false; // the density at a sample is the pdf there (lower::IsOneToOne)
 };
 
 // Reports the reason to `diags` and returns nothing when the strategy cannot be derived.

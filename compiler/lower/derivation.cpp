@@ -12,40 +12,98 @@ namespace aether::lower {
 
 using symbolic::Expr;
 
+namespace {
+
+// Moderate, distinct parameter values: scalars 0.5, 0.6, ...; vectors that differ per
+// parameter (so that triangle vertices are not all one point), normalised when declared unit;
+// the identity for frames. A real inverse holds for all of them.
+symbolic::Bindings ModerateParameters(const std::vector<Expr>& parameters) {
+    symbolic::Bindings b;
+    for (std::size_t k = 0; k < parameters.size(); ++k) {
+        const Expr p = parameters[k];
+        const symbolic::Shape shape = p->shape();
+        symbolic::Value v{shape, {}};
+        double norm2 = 0;
+        for (int i = 0; i < shape.Size(); ++i) {
+            if (shape.IsMatrix()) {
+                v[i] = i % (shape.rows + 1) == 0 ? 1.0 : 0.0;
+            } else if (shape.IsScalar()) {
+                v[i] = 0.5 + 0.1 * double(k);
+            } else {
+                v[i] = 0.3 + 0.1 * double(i) + ((std::size_t(i) + k) % 3 == 0 ? 0.6 : 0.0);
+                norm2 += v[i] * v[i];
+            }
+        }
+        if (shape.IsVector() && p->payload().orthonormal) {
+            for (int i = 0; i < shape.Size(); ++i) {
+                v[i] /= std::sqrt(norm2);
+            }
+        }
+        b.parameters.emplace(p->name(), v);
+    }
+    return b;
+}
+
+// Seeded points of the unit cube 1e-3 away from its faces: polar and spherical maps lose their
+// inverse at the poles, where no round trip can be exact, and a point on a seam may
+// legitimately have two preimages.
+class InteriorSamples {
+public:
+    InteriorSamples(int dimension, std::uint64_t seed) : dimension_(dimension), rng_(seed) {}
+    std::vector<double> Next() {
+        std::vector<double> u(static_cast<std::size_t>(dimension_));
+        for (double& x : u) {
+            x = uniform_(rng_);
+        }
+        return u;
+    }
+
+private:
+    int dimension_;
+    std::mt19937_64 rng_;
+    std::uniform_real_distribution<double> uniform_{1e-3, 1 - 1e-3};
+};
+
+} // namespace
+
 symbolic::Result<symbolic::PdfForm> PdfWithInverse(Expr output, Expr point,
-                                                   const std::vector<Expr>& inverse) {
+                                                   const std::vector<Expr>& inverse,
+                                                   const symbolic::GuardTolerance& tolerance) {
     symbolic::Result<symbolic::Density> density = symbolic::DeriveDensity(output, point);
     if (!density) {
         return density.error();
     }
     return symbolic::AssemblePdf(
         output, point, *density,
-        symbolic::Inverse{{symbolic::Preimage{inverse}}, {"user-supplied"}});
+        symbolic::Inverse{{symbolic::Preimage{inverse}}, {"user-supplied"}}, tolerance);
+}
+
+bool IsOneToOne(const LoweredStrategy& strategy, Expr point, const symbolic::PdfForm& form) {
+    if (form.guards.size() == 1) {
+        return true; // a sampled point's one candidate is its preimage
+    }
+    symbolic::Bindings b = ModerateParameters(strategy.parameters);
+    InteriorSamples samples(strategy.uniformCount, 20261213);
+    for (int n = 0; n < 64; ++n) {
+        b.uniforms = samples.Next();
+        b.parameters.insert_or_assign(point->name(), symbolic::Evaluate(strategy.output, b));
+        int valid = 0;
+        for (Expr g : form.guards) {
+            valid += symbolic::EvaluateScalar(g, b) != 0;
+        }
+        if (valid != 1) {
+            return false;
+        }
+    }
+    return true;
 }
 
 std::optional<RoundTripFailure> VerifyInverse(const LoweredStrategy& strategy, Expr point,
                                               const std::vector<Expr>& inverse, int count) {
-    // Parameters get fixed, moderate values: 0.5 for scalars, a tilted unit-scale vector, the
-    // identity frame. A real inverse holds for all of them.
-    symbolic::Bindings bindings;
-    for (Expr p : strategy.parameters) {
-        const symbolic::Shape shape = p->shape();
-        symbolic::Value v;
-        v.shape = shape;
-        for (int i = 0; i < shape.Size(); ++i) {
-            v[i] = shape.IsMatrix() ? (i % (shape.rows + 1) == 0 ? 1.0 : 0.0) : 0.5 + 0.1 * i;
-        }
-        bindings.parameters.emplace(p->name(), v);
-    }
-    std::mt19937_64 rng(20240611);
-    // 1e-3 from the faces of the cube: polar and spherical maps lose their inverse at the
-    // poles, where no round trip can be exact.
-    std::uniform_real_distribution<double> uniform(1e-3, 1 - 1e-3);
+    symbolic::Bindings bindings = ModerateParameters(strategy.parameters);
+    InteriorSamples samples(strategy.uniformCount, 20240611);
     for (int n = 0; n < count; ++n) {
-        bindings.uniforms.assign(size_t(strategy.uniformCount), 0.0);
-        for (double& u : bindings.uniforms) {
-            u = uniform(rng);
-        }
+        bindings.uniforms = samples.Next();
         symbolic::Bindings back = bindings;
         back.parameters.insert_or_assign(point->name(),
                                          symbolic::Evaluate(strategy.output, bindings));

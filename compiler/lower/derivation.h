@@ -13,8 +13,10 @@ namespace aether::lower {
 
 // DerivePdf with the preimage given (a user-supplied inverse): the Jacobian density at that
 // preimage, guarded by the same forward-map check as derived inverses.
-symbolic::Result<symbolic::PdfForm> PdfWithInverse(symbolic::Expr output, symbolic::Expr point,
-                                                   const std::vector<symbolic::Expr>& inverse);
+symbolic::Result<symbolic::PdfForm>
+PdfWithInverse(symbolic::Expr output, symbolic::Expr point,
+               const std::vector<symbolic::Expr>& inverse,
+               const symbolic::GuardTolerance& tolerance = symbolic::GuardTolerance::Double());
 
 // A failed round trip of a user-supplied inverse: where, and what came back.
 struct RoundTripFailure {
@@ -28,5 +30,11 @@ struct RoundTripFailure {
 std::optional<RoundTripFailure> VerifyInverse(const LoweredStrategy& strategy, symbolic::Expr point,
                                               const std::vector<symbolic::Expr>& inverse,
                                               int count = 1000);
+
+// Whether every point the strategy samples has exactly one preimage that passes its guard, so
+// that the Jacobian density at the sample is the pdf there (a mixture's is not: its branches
+// overlap). Established at seeded samples, with the parameters bound as for VerifyInverse.
+bool IsOneToOne(const LoweredStrategy& strategy, symbolic::Expr point,
+                const symbolic::PdfForm& form);
 
 } // namespace aether::lower

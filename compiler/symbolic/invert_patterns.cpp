@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <numbers>
 
 namespace aether::symbolic {
 
@@ -135,8 +136,7 @@ std::optional<Expr> AngleInSampledRange(Expr angle, Expr atan2) {
     }
     RangeAnalysis ranges;
     const Interval s = ranges.Of(start);
-    const double pi = 3.14159265358979323846;
-    if (!(s.lo == s.hi && s.lo > -pi && s.lo <= pi)) {
+    if (!(s.lo == s.hi && s.lo > -std::numbers::pi && s.lo <= std::numbers::pi)) {
         return std::nullopt;
     }
     return Simplify(Select(Lt(atan2, start), atan2 + 2 * ctx.Pi(), atan2));

@@ -37,10 +37,7 @@ void CheckRoundTrip(Expr output, Expr point, Bindings b, const RoundTrip& expect
         CHECK(std::find(pdf->inverse.patterns.begin(), pdf->inverse.patterns.end(), name)
               != pdf->inverse.patterns.end());
     }
-    std::vector<Expr> guards;
-    for (const Preimage& p : pdf->inverse.preimages) {
-        guards.push_back(ForwardGuard(output, point, p));
-    }
+    const std::vector<Expr>& guards = pdf->guards;
     std::mt19937_64 rng(1234);
     std::uniform_real_distribution<double> dist(expect.uLo, 1 - expect.uLo);
     const std::size_t n = pdf->inverse.preimages.front().u.size();

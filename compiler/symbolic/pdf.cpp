@@ -66,13 +66,13 @@ Result<PdfForm> DerivePdf(Expr output, Expr point, const GuardTolerance& toleran
 PdfForm AssemblePdf(Expr output, Expr point, const Density& density, const Inverse& inverse,
                     const GuardTolerance& tolerance) {
     Context& ctx = output->context();
-    PdfForm form{Expr(), density, inverse, {}};
+    PdfForm form{Expr(), density, inverse, {}, {}};
     std::vector<Expr> terms;
+    const bool sole = inverse.preimages.size() == 1;
     for (const Preimage& p : inverse.preimages) {
         Expr value = Simplify(Substitute(density.factor, Binding(ctx, p)) * density.pointFactor);
-        const bool sole = inverse.preimages.size() == 1;
-        terms.push_back(
-            Select(ForwardGuard(output, point, p, tolerance, sole), value, ctx.Literal(0)));
+        form.guards.push_back(ForwardGuard(output, point, p, tolerance, sole));
+        terms.push_back(Select(form.guards.back(), value, ctx.Literal(0)));
         form.densities.push_back(RewriteForAccuracy(value));
     }
     form.pdf = RewriteForAccuracy(terms.empty() ? ctx.Literal(0) : Simplify(Add(terms)));

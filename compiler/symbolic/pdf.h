@@ -17,8 +17,10 @@ struct PdfForm {
     Density density;
     Inverse inverse;
     // densities[k]: the density at preimage k, in the point (factor at u_k times pointFactor),
-    // unguarded; pdf is the sum of these under their forward guards.
+    // unguarded; guards[k]: its forward guard; pdf is the sum of the densities under their
+    // guards.
     std::vector<Expr> densities;
+    std::vector<Expr> guards;
 };
 
 // The relative tolerance of the forward guard's round trip, by the precision the pdf will be

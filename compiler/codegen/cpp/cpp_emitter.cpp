@@ -225,21 +225,17 @@ void EmitInvert(const StrategyKernel& s, Precision precision, std::string& out) 
     ExpressionEmitter emitter(precision);
     BindLeaves(emitter, s, /*withPoint=*/true);
     Scalarizer scalars;
-    const symbolic::GuardTolerance tolerance = precision == Precision::F32
-                                                   ? symbolic::GuardTolerance::Float()
-                                                   : symbolic::GuardTolerance::Double();
     std::vector<Expr> guards;
     std::vector<std::vector<Expr>> preimages;
-    for (const symbolic::Preimage& p : s.form.inverse.preimages) {
-        const Expr guard = Prepare(scalars.Scalar(symbolic::ForwardGuard(
-            s.output, s.point, p, tolerance, s.form.inverse.preimages.size() == 1)));
+    for (std::size_t k = 0; k < s.form.guards.size(); ++k) {
+        const Expr guard = Prepare(scalars.Scalar(s.form.guards[k]));
         if (guard->IsLiteral(symbolic::Rational(0))) {
             continue; // a branch no point reaches (u outside the unit cube)
         }
         guards.push_back(guard);
         emitter.CountUses(guards.back());
         preimages.emplace_back();
-        for (Expr u : p.u) {
+        for (Expr u : s.form.inverse.preimages[k].u) {
             preimages.back().push_back(Prepare(scalars.Scalar(u)));
             emitter.CountUses(preimages.back().back());
         }

@@ -121,7 +121,7 @@ ExpressionEmitter::Text ExpressionEmitter::EmitNode(Expr e) {
     }
     Text t = EmitUncached(e);
     // A leaf is as cheap to repeat as a temporary; anything else used twice is computed once.
-    const bool leaf = e->arity() == 0 || (e->Is(NodeKind::Index) && t.text == Leaf(e));
+    const bool leaf = e->arity() == 0 || e->Is(NodeKind::Index); // scalarized: Index is a leaf
     if (uses_[e.get()] > 1 && !leaf) {
         return {Define(e, t.text), kAtomic};
     }

@@ -28,7 +28,6 @@ namespace {
 struct Derived {
     catalog::Strategy strategy;
     PdfForm form;
-    std::vector<Expr> guards;
 };
 
 int Components(Expr e) {
@@ -51,10 +50,7 @@ int main() {
             std::fprintf(stderr, "%s: %s\n", s.name.c_str(), form.error().message.c_str());
             return 1;
         }
-        Derived d{s, *form, {}};
-        for (const Preimage& p : form->inverse.preimages) {
-            d.guards.push_back(ForwardGuard(s.output, point, p));
-        }
+        Derived d{s, *form};
         derived.emplace(s.name, std::move(d));
     }
     std::string line;
@@ -90,10 +86,10 @@ int main() {
             }
             b.parameters["x"] = x;
             std::size_t k = 0;
-            while (k < d.guards.size() && EvaluateScalar(d.guards[k], b) == 0) {
+            while (k < d.form.guards.size() && EvaluateScalar(d.form.guards[k], b) == 0) {
                 ++k;
             }
-            if (k == d.guards.size()) {
+            if (k == d.form.guards.size()) {
                 std::printf(" none\n");
                 continue;
             }
