@@ -139,9 +139,19 @@ ExitCode RunCompile(const CompileOptions& opts, std::ostream& err) {
             k.declaration = Declaration(*strategy, *module.file);
             k.uniformCount = derived->lowered.uniformCount;
             k.parameters = derived->lowered.parameters;
-            k.output = derived->lowered.output;
             k.point = derived->point;
-            k.form = derived->form;
+            for (std::size_t b = 0; b < derived->forms.size(); ++b) {
+                const lower::LoweredBranch& branch = derived->lowered.branches[b];
+                codegen::cpp::KernelBranch kb;
+                for (const lower::DiscreteChoice& c : branch.choices) {
+                    kb.choices.push_back({c.dimension, c.weights, c.outcome});
+                }
+                kb.probability = lower::ChoiceProbability(branch, ctx);
+                kb.output = branch.output;
+                kb.dimensions = branch.dimensions;
+                kb.form = derived->forms[b];
+                k.branches.push_back(std::move(kb));
+            }
             k.oneToOne = derived->oneToOne;
             kernels.strategies.push_back(std::move(k));
         }

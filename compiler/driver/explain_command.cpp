@@ -52,6 +52,11 @@ struct Explanation {
     std::string strategy;
     std::string location;
     int uniforms = 0;
+    // With discrete choices, one explanation per branch: the items it takes, by choice in the
+    // order drawn, their probability, and its continuous map's uniforms (dimensions of u).
+    std::vector<int> items;
+    std::string probability;
+    std::vector<int> dimensions;
     std::string sample;
     std::string measure;
     std::string densityAtSample;
@@ -66,12 +71,21 @@ struct Explanation {
 using Notation = std::string (*)(symbolic::Expr);
 
 Explanation Explain(const frontend::StrategyItem& s, const lower::LoweredStrategy& lowered,
-                    const symbolic::PdfForm& form, const std::string& location, Notation ToString,
-                    const char* times) {
+                    std::size_t b, const symbolic::PdfForm& form, const std::string& location,
+                    Notation ToString, const char* times) {
+    const lower::LoweredBranch& branch = lowered.branches[b];
+    std::vector<int> items;
+    for (const lower::DiscreteChoice& c : branch.choices) {
+        items.push_back(c.outcome);
+    }
+    symbolic::Context& ctx = branch.output->context();
     Explanation e{s.name.name,
                   location,
                   lowered.uniformCount,
-                  ToString(symbolic::Simplify(lowered.output)),
+                  items,
+                  ToString(lower::ChoiceProbability(branch, ctx)),
+                  branch.dimensions,
+                  ToString(symbolic::Simplify(branch.output)),
                   MeasureName(form.density.measure),
                   ToString(form.density.atSample),
                   "",
@@ -102,13 +116,20 @@ Explanation Explain(const frontend::StrategyItem& s, const lower::LoweredStrateg
     return e;
 }
 
-void PrintText(const Explanation& e, std::ostream& out) {
-    out << "strategy " << e.strategy << " (" << e.location << ")\n";
-    out << "  uniforms   ";
-    for (int i = 0; i < e.uniforms; ++i) {
-        out << (i ? ", u" : "u") << i;
+std::string List(const std::vector<int>& v, const char* prefix) {
+    std::string s;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        s += (i ? ", " : "") + std::string(prefix) + std::to_string(v[i]);
     }
-    out << "\n  sample     " << e.sample << "\n";
+    return s;
+}
+
+bool HasChoices(const std::vector<Explanation>& branches) {
+    return branches.size() > 1 || !branches.front().items.empty();
+}
+
+void PrintText(const Explanation& e, std::ostream& out) {
+    out << "  sample     " << e.sample << "\n";
     out << "  measure    " << e.measure << "\n";
     out << "  density    " << e.densityAtSample << "   (at the sample u)\n";
     out << "  inverse    " << e.preimages.size() << " preimage"
@@ -130,6 +151,31 @@ void PrintText(const Explanation& e, std::ostream& out) {
     out << "  pdf(x)     " << e.density << "   (where x has a preimage; 0 elsewhere)\n";
 }
 
+// A strategy with choices: each branch's derivation after the items it takes. The sample and
+// the preimages are in the branch's own uniforms u0, u1, ..., which stand for the dimensions
+// listed; pdf(x) is the sum over the branches of probability * pdf.
+void PrintText(const std::vector<Explanation>& branches, std::ostream& out) {
+    const Explanation& first = branches.front();
+    out << "strategy " << first.strategy << " (" << first.location << ")\n";
+    std::vector<int> all;
+    for (int i = 0; i < first.uniforms; ++i) {
+        all.push_back(i);
+    }
+    out << "  uniforms   " << List(all, "u") << "\n";
+    if (!HasChoices(branches)) {
+        PrintText(first, out);
+        return;
+    }
+    for (std::size_t b = 0; b < branches.size(); ++b) {
+        const Explanation& e = branches[b];
+        out << "  branch " << b + 1 << " of " << branches.size() << ": items " << List(e.items, "")
+            << ", probability " << e.probability << "; its u0, u1, ... are "
+            << List(e.dimensions, "u") << "\n";
+        PrintText(e, out);
+    }
+    out << "  pdf(x)     the sum of probability * pdf(x) over the branches\n";
+}
+
 // A LaTeX fragment (an align* environment) with the derivation, for papers and notes.
 void PrintLatex(const Explanation& e, std::ostream& out) {
     out << "% aethc explain: strategy " << e.strategy << " (" << e.location << "), " << e.measure
@@ -147,13 +193,30 @@ void PrintLatex(const Explanation& e, std::ostream& out) {
     out << "  p(x) &= " << e.density << "\n\\end{align*}\n";
 }
 
-void PrintJson(const Explanation& e, std::ostream& out) {
+void PrintLatex(const std::vector<Explanation>& branches, std::ostream& out) {
+    for (std::size_t b = 0; b < branches.size(); ++b) {
+        const Explanation& e = branches[b];
+        if (HasChoices(branches)) {
+            out << "% branch " << b + 1 << " of " << branches.size() << ": items "
+                << List(e.items, "") << ", probability " << e.probability << "; u_0, u_1, ... are "
+                << List(e.dimensions, "u") << "\n";
+        }
+        PrintLatex(e, out);
+    }
+}
+
+std::string JsonList(const std::vector<int>& v) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        s += (i ? ", " : "") + std::to_string(v[i]);
+    }
+    return s + "]";
+}
+
+// The derivation's fields, from "sample" to "pdf".
+void PrintJsonFields(const Explanation& e, std::ostream& out) {
     using frontend::WriteJsonString;
-    out << "{\"strategy\": ";
-    WriteJsonString(e.strategy, out);
-    out << ", \"location\": ";
-    WriteJsonString(e.location, out);
-    out << ", \"uniforms\": " << e.uniforms << ", \"sample\": ";
+    out << "\"sample\": ";
     WriteJsonString(e.sample, out);
     out << ", \"measure\": ";
     WriteJsonString(e.measure, out);
@@ -177,7 +240,32 @@ void PrintJson(const Explanation& e, std::ostream& out) {
     }
     out << "]}, \"pdf\": ";
     WriteJsonString(e.pdf, out);
-    out << "}\n";
+}
+
+// With choices, "branches" holds each branch's items, probability, dimensions and derivation.
+void PrintJson(const std::vector<Explanation>& branches, std::ostream& out) {
+    using frontend::WriteJsonString;
+    const Explanation& first = branches.front();
+    out << "{\"strategy\": ";
+    WriteJsonString(first.strategy, out);
+    out << ", \"location\": ";
+    WriteJsonString(first.location, out);
+    out << ", \"uniforms\": " << first.uniforms << ", ";
+    if (!HasChoices(branches)) {
+        PrintJsonFields(first, out);
+        out << "}\n";
+        return;
+    }
+    out << "\"branches\": [";
+    for (std::size_t b = 0; b < branches.size(); ++b) {
+        const Explanation& e = branches[b];
+        out << (b ? ", " : "") << "{\"items\": " << JsonList(e.items) << ", \"probability\": ";
+        WriteJsonString(e.probability, out);
+        out << ", \"dimensions\": " << JsonList(e.dimensions) << ", ";
+        PrintJsonFields(e, out);
+        out << "}";
+    }
+    out << "]}\n";
 }
 
 ExitCode RunExplain(const ExplainOptions& opts, std::ostream& out, std::ostream& err) {
@@ -218,18 +306,20 @@ ExitCode RunExplain(const ExplainOptions& opts, std::ostream& out, std::ostream&
     if (!derived) {
         return finish(ExitCode::UserError);
     }
-    const lower::LoweredStrategy& strategyExpr = derived->lowered;
-    const symbolic::PdfForm* form = &derived->form;
     const frontend::SourceFile& file = *module.file;
     const auto at = file.Position(strategy->range.begin.offset);
     const std::string location = file.Name() + ":" + std::to_string(at.line);
-    if (opts.format == "latex") {
-        PrintLatex(Explain(*strategy, strategyExpr, *form, location, symbolic::ToLatex, " \\cdot "),
-                   out);
+    const bool latex = opts.format == "latex";
+    std::vector<Explanation> branches;
+    for (std::size_t b = 0; b < derived->forms.size(); ++b) {
+        branches.push_back(Explain(*strategy, derived->lowered, b, derived->forms[b], location,
+                                   latex ? symbolic::ToLatex : symbolic::ToString,
+                                   latex ? " \\cdot " : " * "));
+    }
+    if (latex) {
+        PrintLatex(branches, out);
     } else {
-        const Explanation e =
-            Explain(*strategy, strategyExpr, *form, location, symbolic::ToString, " * ");
-        opts.format == "json" ? PrintJson(e, out) : PrintText(e, out);
+        opts.format == "json" ? PrintJson(branches, out) : PrintText(branches, out);
     }
     return finish(ExitCode::Success); // warnings, if any, still go to stderr
 }

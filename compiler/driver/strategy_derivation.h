@@ -10,6 +10,7 @@
 #include "symbolic/pdf.h"
 
 #include <optional>
+#include <vector>
 
 namespace aether::driver {
 
@@ -17,8 +18,11 @@ struct DerivedStrategy {
     const frontend::StrategyItem* item = nullptr;
     lower::LoweredStrategy lowered;
     symbolic::Expr point; // the parameter standing for the query point of pdf and inverse
-    symbolic::PdfForm form;
-    bool oneToOne = false; // the density at a sample is the pdf there (lower::IsOneToOne)
+    // forms[b]: the pdf of branch b's continuous map (without its choices' probability).
+    std::vector<symbolic::PdfForm> forms;
+    // The choices' probability times the density at a sample is the pdf there
+    // (lower::IsOneToOne).
+    bool oneToOne = false;
 };
 
 // Reports the reason to `diags` and returns nothing when the strategy cannot be derived.

@@ -78,21 +78,26 @@ symbolic::Result<symbolic::PdfForm> PdfWithInverse(Expr output, Expr point,
         symbolic::Inverse{{symbolic::Preimage{inverse}}, {"user-supplied"}}, tolerance);
 }
 
-bool IsOneToOne(const LoweredStrategy& strategy, Expr point, const symbolic::PdfForm& form) {
-    if (form.guards.size() == 1) {
+bool IsOneToOne(const LoweredStrategy& strategy, Expr point,
+                const std::vector<symbolic::PdfForm>& forms) {
+    if (forms.size() == 1 && forms.front().guards.size() == 1) {
         return true; // a sampled point's one candidate is its preimage
     }
     symbolic::Bindings b = ModerateParameters(strategy.parameters);
-    InteriorSamples samples(strategy.uniformCount, 20261213);
-    for (int n = 0; n < 64; ++n) {
-        b.uniforms = samples.Next();
-        b.parameters.insert_or_assign(point->name(), symbolic::Evaluate(strategy.output, b));
-        int valid = 0;
-        for (Expr g : form.guards) {
-            valid += symbolic::EvaluateScalar(g, b) != 0;
-        }
-        if (valid != 1) {
-            return false;
+    for (const LoweredBranch& branch : strategy.branches) {
+        InteriorSamples samples(int(branch.dimensions.size()), 20261213);
+        for (int n = 0; n < 64; ++n) {
+            b.uniforms = samples.Next();
+            b.parameters.insert_or_assign(point->name(), symbolic::Evaluate(branch.output, b));
+            int valid = 0;
+            for (const symbolic::PdfForm& form : forms) {
+                for (Expr g : form.guards) {
+                    valid += symbolic::EvaluateScalar(g, b) != 0;
+                }
+            }
+            if (valid != 1) {
+                return false;
+            }
         }
     }
     return true;
@@ -106,7 +111,7 @@ std::optional<RoundTripFailure> VerifyInverse(const LoweredStrategy& strategy, E
         bindings.uniforms = samples.Next();
         symbolic::Bindings back = bindings;
         back.parameters.insert_or_assign(point->name(),
-                                         symbolic::Evaluate(strategy.output, bindings));
+                                         symbolic::Evaluate(strategy.Output(), bindings));
         RoundTripFailure result{bindings.uniforms, {}};
         bool ok = true;
         for (size_t j = 0; j < inverse.size(); ++j) {

@@ -26,15 +26,17 @@ struct RoundTripFailure {
 
 // Checks inverse(sample(u)) = u at `count` seeded points u inside the unit cube (away from its
 // faces, where polar maps are singular), with the strategy's parameters bound to fixed
-// values. Returns the first failure, if any.
+// values. Returns the first failure, if any. For strategies without discrete choices that use
+// every dimension they draw.
 std::optional<RoundTripFailure> VerifyInverse(const LoweredStrategy& strategy, symbolic::Expr point,
                                               const std::vector<symbolic::Expr>& inverse,
                                               int count = 1000);
 
-// Whether every point the strategy samples has exactly one preimage that passes its guard, so
-// that the Jacobian density at the sample is the pdf there (a mixture's is not: its branches
+// Whether every point the strategy samples has exactly one preimage, over all its branches
+// (forms[b] is branch b's pdf), that passes its guard, so that the choices' probability times
+// the Jacobian density at the sample is the pdf there (a mixture's is not: its branches
 // overlap). Established at seeded samples, with the parameters bound as for VerifyInverse.
 bool IsOneToOne(const LoweredStrategy& strategy, symbolic::Expr point,
-                const symbolic::PdfForm& form);
+                const std::vector<symbolic::PdfForm>& forms);
 
 } // namespace aether::lower

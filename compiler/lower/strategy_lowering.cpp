@@ -3,7 +3,10 @@
 #include "frontend/ast_visitor.h"
 #include "lower/exact_literal.h"
 #include "symbolic/ops.h"
+#include "symbolic/simplify.h"
+#include "symbolic/substitute.h"
 
+#include <bit>
 #include <map>
 #include <optional>
 
@@ -35,6 +38,10 @@ public:
 
     using ExprVisitor::Visit;
 
+    // Lowers the body once per combination of discrete choices: each run takes the outcomes
+    // of `plan_` at the choices it meets (the first item past its end), and the next plan is
+    // the odometer step over the choices that run met, so that a choice made only on some
+    // branches is enumerated only there.
     LoweredStrategy Run(const StrategyItem& s) {
         LoweredStrategy result;
         Scope scope;
@@ -43,14 +50,37 @@ public:
             scope[p.name.name] = e;
             result.parameters.push_back(e);
         }
-        scopes_.push_back(std::move(scope));
-        result.output = LowerBody(*s.body, s.name.range);
-        scopes_.pop_back();
-        result.uniformCount = nextUniform_;
+        for (;;) {
+            nextUniform_ = 0;
+            choices_.clear();
+            scopes_.assign(1, scope);
+            const Expr output = LowerBody(*s.body, s.name.range);
+            result.uniformCount = std::max(result.uniformCount, nextUniform_);
+            result.branches.push_back(Branch(output));
+            if (result.branches.size() > kMaxBranches) {
+                Fail(s.name.range, "more than " + std::to_string(kMaxBranches)
+                                       + " combinations of discrete choices");
+            }
+            int k = int(choices_.size()) - 1;
+            while (k >= 0
+                   && choices_[size_t(k)].outcome + 1 >= int(choices_[size_t(k)].weights.size())) {
+                --k;
+            }
+            if (k < 0) {
+                break;
+            }
+            plan_.clear();
+            for (int i = 0; i < k; ++i) {
+                plan_.push_back(choices_[size_t(i)].outcome);
+            }
+            plan_.push_back(choices_[size_t(k)].outcome + 1);
+        }
+        scopes_.clear();
         return result;
     }
 
     std::vector<Expr> RunInverse(const StrategyItem& s, Expr point, int uniformCount) {
+
         Scope scope;
         for (const Parameter& p : s.signature.parameters) {
             scope[p.name.name] = ParameterExpr(p);
@@ -59,6 +89,9 @@ public:
         scopes_.push_back(std::move(scope));
         Expr value = LowerBody(*s.inverseBody, s.inverseParameter->range);
         scopes_.pop_back();
+        if (!choices_.empty()) {
+            Fail(choices_.front().range, "an inverse maps the value back without choices");
+        }
         const int count = value->shape().IsVector() ? value->shape().rows : 1;
         if (!value->shape().IsScalar() && !value->shape().IsVector()) {
             Fail(s.inverseBody->range, "an inverse returns its uniforms: a float or a vector");
@@ -195,10 +228,22 @@ public:
         Fail(e.range, "arrays (discrete choices) are not lowered to the symbolic engine yet");
     }
 
+    // A condition known on this branch (a choice's outcome compared with a constant) lowers
+    // the taken side only. Otherwise both sides become a select, drawing the same dimensions:
+    // only one of them is ever taken.
     Expr VisitIf(const IfExpr& e) {
         Expr condition = Visit(*e.condition);
+        const Expr known = symbolic::Simplify(condition);
+        if (known->IsLiteral()) {
+            return LowerValueBlock(known->IsLiteral(symbolic::Rational(0)) ? *e.elseBlock
+                                                                           : *e.thenBlock);
+        }
+        const int first = nextUniform_;
         Expr a = LowerValueBlock(*e.thenBlock);
+        const int afterThen = nextUniform_;
+        nextUniform_ = first;
         Expr b = LowerValueBlock(*e.elseBlock);
+        nextUniform_ = std::max(nextUniform_, afterThen);
         return Tag(symbolic::Select(condition, a, b), e.range);
     }
 
@@ -320,6 +365,8 @@ private:
     }
 
     Expr CallBuiltin(const CallExpr& e, const std::string& name, const std::vector<Expr>& a);
+    Expr Choose(const CallExpr& e);
+    LoweredBranch Branch(Expr output);
     Expr CallMethod(const CallExpr& e, const MemberExpr& callee);
     Expr Inline(const CallExpr& e, const Item& item, const std::vector<Expr>& args);
 
@@ -329,6 +376,8 @@ private:
     std::vector<Scope> scopes_;
     int nextUniform_ = 0;
     int inlineDepth_ = 0;
+    std::vector<int> plan_;               // outcomes this run takes, by choice in order
+    std::vector<DiscreteChoice> choices_; // the choices this run has met
 };
 
 Expr Lowering::VisitCall(const CallExpr& e) {
@@ -351,13 +400,78 @@ Expr Lowering::VisitCall(const CallExpr& e) {
         return Tag(symbolic::MakeVector(std::move(components)), e.range);
     }
     if (callee->name == "choose") {
-        Fail(e.range, "discrete choices are not lowered to the symbolic engine yet");
+        return Choose(e);
     }
     const std::vector<Expr> args = Arguments(e);
     if (const Item* item = FindItem(callee->name)) {
         return Inline(e, *item, args);
     }
     return Tag(CallBuiltin(e, callee->name, args), e.range);
+}
+
+// The item this run's plan takes, with the choice recorded. Only that item is lowered: the
+// others (and the uniforms they draw) belong to other branches.
+Expr Lowering::Choose(const CallExpr& e) {
+    const auto array = [&](std::size_t i) {
+        const auto* a = e.arguments[i].value->As<ArrayExpr>();
+        if (!a || e.arguments[i].name) {
+            Fail(e.arguments[i].value->range,
+                 "a strategy chooses among items written out: choose([a, b], [weight_a, "
+                 "weight_b])");
+        }
+        return a;
+    };
+    if (e.arguments.empty() || e.arguments.size() > 2) {
+        Fail(e.range, "'choose' takes the items and, optionally, their weights");
+    }
+    const ArrayExpr* items = array(0);
+    if (items->elements.empty()) {
+        Fail(e.range, "'choose' needs at least one item");
+    }
+    DiscreteChoice choice;
+    choice.range = e.range;
+    if (e.arguments.size() == 2) {
+        for (const ExprPtr& w : array(1)->elements) {
+            Expr weight = Visit(*w);
+            if (!weight->shape().IsScalar() || weight->uniformMask() != 0) {
+                Fail(w->range, "a weight is a number that does not depend on the uniforms");
+            }
+            choice.weights.push_back(weight);
+        }
+        if (choice.weights.size() != items->elements.size()) {
+            Fail(e.range, "'choose' needs one weight per item");
+        }
+    } else {
+        choice.weights.assign(items->elements.size(), ctx_.Literal(1));
+    }
+    choice.dimension = nextUniform_++;
+    const std::size_t k = choices_.size();
+    choice.outcome = k < plan_.size() ? plan_[k] : 0;
+    choices_.push_back(choice);
+    return Visit(*items->elements[size_t(choice.outcome)]);
+}
+
+// The run's output with its uniforms renumbered to the dimensions it uses, in order.
+LoweredBranch Lowering::Branch(Expr output) {
+    LoweredBranch branch{choices_, output, {}};
+    symbolic::Replacements renumber;
+    const std::uint64_t mask = output->uniformMask();
+    for (int d = 0; d < 64; ++d) {
+        if (!((mask >> d) & 1)) {
+            continue;
+        }
+        for (const DiscreteChoice& c : choices_) {
+            if (c.dimension == d) {
+                Fail(c.range, "this choice's uniform is also drawn by a value on another side of "
+                              "an if whose condition depends on the uniforms; make the choice "
+                              "outside the if");
+            }
+        }
+        renumber.emplace(ctx_.Uniform(d), ctx_.Uniform(int(branch.dimensions.size())));
+        branch.dimensions.push_back(d);
+    }
+    branch.output = symbolic::Substitute(output, renumber);
+    return branch;
 }
 
 // Methods of values the engine represents: a frame's change of basis (its matrix, or the
@@ -496,6 +610,18 @@ Expr Lowering::CallBuiltin(const CallExpr& e, const std::string& name, const std
 }
 
 } // namespace
+
+Expr ChoiceProbability(const LoweredBranch& branch, symbolic::Context& context) {
+    Expr p = context.Literal(1);
+    for (const DiscreteChoice& c : branch.choices) {
+        Expr total = context.Literal(0);
+        for (Expr w : c.weights) {
+            total = symbolic::Add(total, w);
+        }
+        p = symbolic::Mul(p, symbolic::Div(c.weights[size_t(c.outcome)], total));
+    }
+    return symbolic::Simplify(p);
+}
 
 std::variant<LoweredStrategy, LoweringError> LowerStrategy(const StrategyItem& strategy,
                                                            const sema::LoadedModule& module,

@@ -29,11 +29,42 @@ private:
     std::vector<frontend::SourceRange> ranges_;
 };
 
-struct LoweredStrategy {
-    symbolic::Expr output;
-    int uniformCount = 0;
-    std::vector<symbolic::Expr> parameters; // in declaration order
+// A `choose(items, weights)` on a branch's way: the uniform dimension it draws, the items'
+// weights (unnormalised; 1 each for a uniform choice), and the item this branch takes.
+struct DiscreteChoice {
+    int dimension = 0;
+    std::vector<symbolic::Expr> weights;
+    int outcome = 0;
+    frontend::SourceRange range;
 };
+
+// One combination of discrete choices and the continuous map that follows from it. The map is
+// written in u0, u1, ... for the engine: u_j stands for the strategy's uniform dimension
+// dimensions[j] (choices draw dimensions of their own, and if-branches reuse theirs).
+struct LoweredBranch {
+    std::vector<DiscreteChoice> choices; // in the order drawn
+    symbolic::Expr output;
+    std::vector<int> dimensions;
+};
+
+// The probability of a branch's choices: the product of w_outcome / sum(w) over them.
+symbolic::Expr ChoiceProbability(const LoweredBranch& branch, symbolic::Context& context);
+
+struct LoweredStrategy {
+    // One branch per combination of choices, in the order the choices' outcomes enumerate
+    // (lexicographic); a strategy without choices has one branch and no choices.
+    std::vector<LoweredBranch> branches;
+    int uniformCount = 0;                   // dimensions drawn: the most any branch draws
+    std::vector<symbolic::Expr> parameters; // in declaration order
+
+    bool HasChoices() const { return branches.size() > 1 || !branches.front().choices.empty(); }
+    // The continuous map of a strategy without choices, in its own dimensions u0, u1, ...
+    symbolic::Expr Output() const { return branches.front().output; }
+};
+
+// The number of combinations of discrete choices a strategy may have: each is one term of its
+// density, so beyond this its pdf would be impractically slow; it is reported as an error.
+inline constexpr std::size_t kMaxBranches = 256;
 
 // A construct that lowering does not handle (yet or at all), at its place in the source.
 struct LoweringError {

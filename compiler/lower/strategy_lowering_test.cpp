@@ -48,10 +48,10 @@ TEST_CASE("the cosine hemisphere lowers to its map and derives cos / pi", "[lowe
           "cosine");
     const auto& s = std::get<lower::LoweredStrategy>(l.result);
     CHECK(s.uniformCount == 2);
-    CHECK(symbolic::ToString(s.output)
+    CHECK(symbolic::ToString(s.Output())
           == "vec3(sqrt(u0) * cos(2 * pi * u1), sqrt(u0) * sin(2 * pi * u1), sqrt(1 - u0))");
     const auto pdf =
-        symbolic::DerivePdf(s.output, l.ctx.Parameter("x", symbolic::Shape::Vector(3)));
+        symbolic::DerivePdf(s.Output(), l.ctx.Parameter("x", symbolic::Shape::Vector(3)));
     REQUIRE(pdf);
     CHECK(symbolic::ToString(pdf->density.factor) == "x[2] / pi");
 }
@@ -65,7 +65,7 @@ TEST_CASE("calls of strategies and functions are inlined with their own uniforms
           "pair");
     const auto& s = std::get<lower::LoweredStrategy>(l.result);
     CHECK(s.uniformCount == 2);
-    CHECK(symbolic::ToString(s.output) == "vec2(u0 / 2, 1/4 + u1 / 2)");
+    CHECK(symbolic::ToString(s.Output()) == "vec2(u0 / 2, 1/4 + u1 / 2)");
 }
 
 TEST_CASE("parameters become symbolic parameters of their shape", "[lower]") {
@@ -79,11 +79,81 @@ TEST_CASE("parameters become symbolic parameters of their shape", "[lower]") {
 
 TEST_CASE("what lowering cannot handle is an error at its source", "[lower]") {
     Lowered l;
-    const std::string text = "strategy pick() -> float { return choose([0.25, 0.5]); }\n";
-    Lower(l, text, "pick");
+    const std::string text = "strategy stretch() -> vec2 { return uniform2() * vec2(1, 2); }\n";
+    Lower(l, text, "stretch");
     const auto& e = std::get<lower::LoweringError>(l.result);
-    CHECK(e.message == "discrete choices are not lowered to the symbolic engine yet");
-    CHECK(e.range.begin.offset == text.find("choose"));
+    CHECK(e.message == "componentwise products of vectors are not supported in strategies");
+    CHECK(e.range.begin.offset == text.find("uniform2"));
+}
+
+TEST_CASE("a choice lowers to one branch per item, each with its own dimensions", "[lower]") {
+    Lowered l;
+    Lower(l,
+          "strategy either(w: float) -> float {\n"
+          "    let a = uniform();\n"
+          "    return choose([a, 2 + uniform() * a], [w, 1 - w]);\n"
+          "}\n",
+          "either");
+    const auto& s = std::get<lower::LoweredStrategy>(l.result);
+    REQUIRE(s.branches.size() == 2);
+    CHECK(s.uniformCount == 3); // a, the choice, and the second item's own uniform
+    const lower::LoweredBranch& first = s.branches[0];
+    REQUIRE(first.choices.size() == 1);
+    CHECK(first.choices[0].dimension == 1);
+    CHECK(first.choices[0].outcome == 0);
+    CHECK(symbolic::ToString(first.output) == "u0");
+    CHECK(first.dimensions == std::vector<int>{0});
+    CHECK(symbolic::ToString(lower::ChoiceProbability(first, l.ctx)) == "w");
+    const lower::LoweredBranch& second = s.branches[1];
+    CHECK(second.choices[0].outcome == 1);
+    // Dimensions 0 and 2, renumbered u0 and u1 for the engine.
+    CHECK(second.dimensions == std::vector<int>{0, 2});
+    CHECK(symbolic::ToString(second.output) == "2 + u0 * u1");
+    CHECK(symbolic::ToString(lower::ChoiceProbability(second, l.ctx)) == "1 - w");
+}
+
+TEST_CASE("a choice on one side of a known condition is enumerated only there", "[lower]") {
+    Lowered l;
+    Lower(l,
+          "strategy tree() -> float {\n"
+          "    let first = choose([0, 1]);\n"
+          "    return if first == 0 { uniform() } else { choose([uniform(), 1 + uniform()], [1, "
+          "3]) };\n"
+          "}\n",
+          "tree");
+    const auto& s = std::get<lower::LoweredStrategy>(l.result);
+    REQUIRE(s.branches.size() == 3);
+    CHECK(s.branches[0].choices.size() == 1);
+    CHECK(s.branches[0].dimensions == std::vector<int>{1});
+    REQUIRE(s.branches[2].choices.size() == 2);
+    CHECK(s.branches[2].choices[1].dimension == 1);
+    CHECK(s.branches[2].dimensions == std::vector<int>{2});
+    CHECK(symbolic::ToString(lower::ChoiceProbability(s.branches[1], l.ctx)) == "1/8");
+    CHECK(symbolic::ToString(lower::ChoiceProbability(s.branches[2], l.ctx)) == "3/8");
+}
+
+TEST_CASE("both sides of an unknown condition draw the same dimensions", "[lower]") {
+    Lowered l;
+    Lower(l,
+          "strategy either(p: float) -> float {\n"
+          "    return if p < 0.5 { uniform() } else { 1 - uniform() };\n"
+          "}\n",
+          "either");
+    const auto& s = std::get<lower::LoweredStrategy>(l.result);
+    CHECK(s.uniformCount == 1);
+    CHECK(!s.HasChoices());
+}
+
+TEST_CASE("combinations of choices beyond the bound are an error", "[lower]") {
+    Lowered l;
+    std::string text = "strategy many() -> float {\n    return uniform()";
+    for (int i = 0; i < 9; ++i) {
+        text += " + choose([0, 1])"; // 2^9 = 512 combinations
+    }
+    text += ";\n}\n";
+    Lower(l, text, "many");
+    const auto& e = std::get<lower::LoweringError>(l.result);
+    CHECK(e.message == "more than 256 combinations of discrete choices");
 }
 
 TEST_CASE("a frame's to_world and to_local lower to its matrix and transpose", "[lower]") {
@@ -99,12 +169,12 @@ TEST_CASE("a frame's to_world and to_local lower to its matrix and transpose", "
           "turned");
     const auto& s = std::get<lower::LoweredStrategy>(l.result);
     const auto pdf =
-        symbolic::DerivePdf(s.output, l.ctx.Parameter("x", symbolic::Shape::Vector(3)));
+        symbolic::DerivePdf(s.Output(), l.ctx.Parameter("x", symbolic::Shape::Vector(3)));
     REQUIRE(pdf);
     CHECK(symbolic::ToString(pdf->density.factor) == "1 / (4 * pi)");
     Lowered b;
     Lower(b, "strategy back(frame: Frame) -> vec3 { return frame.to_local(uniform3()); }\n",
           "back");
-    CHECK(symbolic::ToString(std::get<lower::LoweredStrategy>(b.result).output)
+    CHECK(symbolic::ToString(std::get<lower::LoweredStrategy>(b.result).Output())
           == "mul(transpose(frame), vec3(u0, u1, u2))");
 }

@@ -22,6 +22,12 @@ struct Vec3d {
     constexpr double operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
 };
 
+// Four uniforms (a strategy with a discrete choice and three continuous dimensions).
+template <class T>
+struct Vec4 {
+    T x = 0, y = 0, z = 0, w = 0;
+};
+
 template <class T>
 struct Types;
 
@@ -62,6 +68,37 @@ inline T SafeAcos(T x) {
 template <class T>
 inline T Sign(T x) {
     return T((x > 0) - (x < 0));
+}
+
+// An item of a discrete choice: i with probability w[i] / sum(w), for weights w >= 0, by a
+// scan of the running sum against u * sum(w) (choices in strategies have few items). *pmf is
+// that probability. Items of weight 0 are never taken; if every weight is 0, item 0 is
+// returned with *pmf = 0, which makes the sample's density 0.
+template <class T, int N>
+inline int SampleDiscrete(const T (&w)[N], T u, T* pmf) {
+    T total = 0;
+    for (int i = 0; i < N; ++i) {
+        total += std::max(w[i], T(0));
+    }
+    const T target = u * total;
+    T sum = 0;
+    int last = -1;
+    for (int i = 0; i < N; ++i) {
+        if (w[i] > 0) {
+            last = i;
+            sum += w[i];
+            if (target < sum) {
+                break;
+            }
+        }
+    }
+    // u * total may round to total itself: then the last item of positive weight.
+    if (last < 0) {
+        *pmf = 0;
+        return 0;
+    }
+    *pmf = w[last] / total;
+    return last;
 }
 
 } // namespace aether::kernel

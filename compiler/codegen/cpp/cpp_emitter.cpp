@@ -1,6 +1,7 @@
 #include "codegen/cpp/cpp_emitter.h"
 
 #include "codegen/cpp/scalarize.h"
+#include "symbolic/ops.h"
 #include "symbolic/printer.h"
 #include "symbolic/simplify.h"
 
@@ -23,7 +24,7 @@ const char* const kComponents[] = {"x", "y", "z", "w"};
 std::string CppName(const std::string& name) {
     static const std::set<std::string> reserved = {
         // Names of the generated code.
-        "u", "n", "value", "Float", "Vec2", "Vec3", "Mat3", "kPi", "SafeSqrt", "SafeAsin",
+        "u", "n", "value", "Float", "Vec2", "Vec3", "Vec4", "Mat3", "kPi", "SafeSqrt", "SafeAsin",
         "SafeAcos", "Sign", "std", "aether",
         // C++ keywords that are identifiers in the language.
         "alignas", "alignof", "and", "asm", "auto", "bitand", "bitor", "bool", "break", "case",
@@ -35,12 +36,16 @@ std::string CppName(const std::string& name) {
         "public", "register", "requires", "return", "short", "signed", "sizeof", "static", "struct",
         "switch", "template", "this", "throw", "true", "try", "typedef", "typeid", "typename",
         "union", "unsigned", "using", "virtual", "void", "volatile", "while", "xor"};
-    // Temporaries are t0, t1, ...
-    const bool temporary =
-        name.size() > 1 && name[0] == 't' && std::all_of(name.begin() + 1, name.end(), [](char c) {
-            return std::isdigit(static_cast<unsigned char>(c));
-        });
-    return reserved.count(name) || temporary ? name + "_" : name;
+    // Temporaries are t0, t1, ...; choice tables, their probabilities and items choice0,
+    // pmf0, item0, ...
+    const auto numbered = [&](const std::string& prefix) {
+        return name.size() > prefix.size() && name.compare(0, prefix.size(), prefix) == 0
+               && std::all_of(name.begin() + std::ptrdiff_t(prefix.size()), name.end(),
+                              [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+    };
+    const bool generated =
+        numbered("t") || numbered("choice") || numbered("pmf") || numbered("item");
+    return reserved.count(name) || generated ? name + "_" : name;
 }
 
 // The C++ type of a value of `shape`, by the aliases the header declares.
@@ -48,7 +53,7 @@ std::string TypeOf(Shape shape) {
     if (shape.IsScalar()) {
         return "Float";
     }
-    if (shape.IsVector() && shape.rows <= 3) {
+    if (shape.IsVector() && shape.rows <= 4) {
         return "Vec" + std::to_string(shape.rows);
     }
     if (shape.IsMatrix() && shape.rows == 3) {
@@ -57,7 +62,11 @@ std::string TypeOf(Shape shape) {
     throw std::logic_error("emit: no C++ type for " + shape.ToString());
 }
 
+// Up to four uniforms as a vector; more (a strategy with several choices) as an array.
 std::string UniformType(int count) {
+    if (count > 4) {
+        return "std::array<Float, " + std::to_string(count) + ">";
+    }
     return count == 1 ? "Float" : "Vec" + std::to_string(count);
 }
 
@@ -72,10 +81,22 @@ std::string Arguments(const StrategyKernel& s) {
     return a;
 }
 
-void BindLeaves(ExpressionEmitter& emitter, const StrategyKernel& s, bool withPoint) {
-    for (int j = 0; j < s.uniformCount; ++j) {
-        emitter.BindUniform(j, s.uniformCount == 1 ? std::string("u")
-                                                   : std::string("u.") + kComponents[j]);
+// The spelling of the strategy's uniform dimension d.
+std::string UniformText(const StrategyKernel& s, int d) {
+    if (s.uniformCount > 4) {
+        return "u[" + std::to_string(d) + "]";
+    }
+    return s.uniformCount == 1 ? std::string("u") : std::string("u.") + kComponents[d];
+}
+
+// Binds the parameters, the query point if asked, and the engine's uniforms of `branch` (none
+// when it is null) to their spelling in the strategy's dimensions.
+void BindLeaves(ExpressionEmitter& emitter, const StrategyKernel& s, const KernelBranch* branch,
+                bool withPoint) {
+    if (branch) {
+        for (std::size_t j = 0; j < branch->dimensions.size(); ++j) {
+            emitter.BindUniform(int(j), UniformText(s, branch->dimensions[j]));
+        }
     }
     for (Expr p : s.parameters) {
         emitter.BindParameter(p->name(), CppName(p->name()));
@@ -83,6 +104,14 @@ void BindLeaves(ExpressionEmitter& emitter, const StrategyKernel& s, bool withPo
     if (withPoint) {
         emitter.BindParameter(s.point->name(), CppName(s.point->name()));
     }
+}
+
+std::string Join(const std::vector<std::string>& parts) {
+    std::string s;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        s += (i ? ", " : "") + parts[i];
+    }
+    return s;
 }
 
 // A value of `shape` from its scalar components: "Vec3{a, b, c}" or "a".
@@ -134,7 +163,7 @@ Names NamesOf(const StrategyKernel& s) {
     n.pdfFn = n.camel + "PDF";
     n.invertFn = "Invert" + n.camel;
     n.maxPreimages = "k" + n.camel + "MaxPreimages";
-    n.out = TypeOf(s.output->shape());
+    n.out = TypeOf(s.OutputShape());
     n.uniforms = UniformType(s.uniformCount);
     n.args = Arguments(s);
     return n;
@@ -151,52 +180,76 @@ std::string InvertSignature(const StrategyKernel& s, const Names& n) {
            + n.uniforms + "* u)";
 }
 
+std::size_t PreimageCount(const StrategyKernel& s) {
+    std::size_t n = 0;
+    for (const KernelBranch& b : s.branches) {
+        n += b.form.inverse.preimages.size();
+    }
+    return n;
+}
+
+bool HasChoices(const StrategyKernel& s) {
+    return s.branches.size() > 1 || !s.branches.front().choices.empty();
+}
+
 void EmitDeclarations(const StrategyKernel& s, std::string& out) {
     const Names n = NamesOf(s);
     out += "// " + s.location + ": " + s.declaration + "\n";
-    // The density at each preimage (once each): x[2] / pi, not the guarded sum.
-    std::vector<std::string> densities;
-    for (Expr d : s.form.densities) {
-        const std::string text = symbolic::ToString(d);
-        if (std::find(densities.begin(), densities.end(), text) == densities.end()) {
-            densities.push_back(text);
+    // The density at each preimage (once each): x[2] / pi, not the guarded sum; with choices,
+    // each branch's after the items it takes and their probability.
+    for (const KernelBranch& b : s.branches) {
+        std::string prefix = "// density: ";
+        if (!b.choices.empty()) {
+            std::string items;
+            for (const KernelChoice& c : b.choices) {
+                items += (items.empty() ? "" : ", ") + std::to_string(c.outcome);
+            }
+            prefix = "// items " + items + " (probability " + symbolic::ToString(b.probability)
+                     + "): density ";
         }
-    }
-    for (const std::string& d : densities) {
-        out += "// density: " + d + "\n";
+        std::vector<std::string> densities;
+        for (Expr d : b.form.densities) {
+            const std::string text = symbolic::ToString(d);
+            if (std::find(densities.begin(), densities.end(), text) == densities.end()) {
+                densities.push_back(text);
+            }
+        }
+        for (const std::string& d : densities) {
+            out += prefix + d + "\n";
+        }
     }
     out += "struct " + n.sample + " {\n    " + n.out + " x;\n    Float pdf;\n};\n";
     out += SampleSignature(n) + ";\n";
     out += PdfSignature(s, n) + ";\n";
-    out += "inline constexpr int " + n.maxPreimages + " = "
-           + std::to_string(s.form.inverse.preimages.size()) + ";\n";
+    out +=
+        "inline constexpr int " + n.maxPreimages + " = " + std::to_string(PreimageCount(s)) + ";\n";
     out += "// Writes at most " + n.maxPreimages + " preimages to u; returns how many.\n";
     out += InvertSignature(s, n) + ";\n\n";
 }
 
-void EmitSample(const StrategyKernel& s, Precision precision, std::string& out) {
+// The sample of one branch, once its choices are made (their probability is `pmf`, a C++
+// product such as "pmf0 * pmf1", empty without choices): the value and its density.
+std::string EmitSampleLeaf(const StrategyKernel& s, const KernelBranch& b, const std::string& pmf,
+                           const std::string& indent, Precision precision, int& temporaries) {
     const Names n = NamesOf(s);
-    ExpressionEmitter emitter(precision);
-    BindLeaves(emitter, s, /*withPoint=*/false);
+    ExpressionEmitter emitter(precision, indent, temporaries);
+    BindLeaves(emitter, s, &b, /*withPoint=*/false);
     Scalarizer scalars;
-    const std::vector<Expr> x = Components(scalars, s.output);
+    const std::vector<Expr> x = Components(scalars, b.output);
     for (Expr c : x) {
         emitter.CountUses(c);
     }
     Expr density;
     if (s.oneToOne) {
-        density = Prepare(scalars.Scalar(s.form.density.atSample));
+        density = Prepare(scalars.Scalar(b.form.density.atSample));
         emitter.CountUses(density);
     }
     const std::vector<std::string> xs = EmitAll(emitter, x);
-    std::string pdf;
+    std::string code;
     if (s.oneToOne) {
-        pdf = emitter.Emit(density);
-    }
-    out += "// " + s.location + ": " + s.declaration + "\n";
-    out += SampleSignature(n) + " {\n" + emitter.Statements();
-    if (s.oneToOne) {
-        out += "    return {" + Construct(s.output->shape(), xs) + ", " + pdf + "};\n}\n\n";
+        const std::string pdf = emitter.Emit(density);
+        code = emitter.Statements() + indent + "return {" + Construct(s.OutputShape(), xs) + ", "
+               + (pmf.empty() ? "" : pmf + " * ") + pdf + "};\n";
     } else {
         // Several preimages may reach x (the branches of a mixture overlap): the density at x
         // is their sum, which only the pdf knows.
@@ -204,40 +257,146 @@ void EmitSample(const StrategyKernel& s, Precision precision, std::string& out) 
         for (Expr p : s.parameters) {
             call += ", " + CppName(p->name());
         }
-        out += "    const " + n.out + " value = " + Construct(s.output->shape(), xs) + ";\n";
-        out += "    return {value, " + call + ")};\n}\n\n";
+        code = emitter.Statements() + indent + "const " + n.out
+               + " value = " + Construct(s.OutputShape(), xs) + ";\n" + indent + "return {value, "
+               + call + ")};\n";
     }
+    temporaries = emitter.NextTemporary();
+    return code;
 }
 
+// The choices of the branches `group` from the `depth`-th on, as a tree of ifs: at each node
+// the choice the branches share there is drawn from the table of its weights.
+std::string EmitSampleTree(const StrategyKernel& s, const std::vector<std::size_t>& group,
+                           std::size_t depth, const std::string& pmf, const std::string& indent,
+                           Precision precision, int& temporaries) {
+    const KernelBranch& first = s.branches[group.front()];
+    if (first.choices.size() == depth) {
+        return EmitSampleLeaf(s, first, pmf, indent, precision, temporaries);
+    }
+    const KernelChoice& site = first.choices[depth];
+    const std::string d = std::to_string(depth);
+    ExpressionEmitter emitter(precision, indent, temporaries);
+    BindLeaves(emitter, s, nullptr, /*withPoint=*/false);
+    std::vector<Expr> weights;
+    for (Expr w : site.weights) {
+        weights.push_back(Prepare(symbolic::Simplify(w)));
+        emitter.CountUses(weights.back());
+    }
+    const std::vector<std::string> ws = EmitAll(emitter, weights);
+    std::string table;
+    for (const std::string& w : ws) {
+        table += (table.empty() ? "" : ", ") + w;
+    }
+    std::string code = emitter.Statements();
+    temporaries = emitter.NextTemporary();
+    code += indent + "const Float choice" + d + "[" + std::to_string(ws.size()) + "] = {" + table
+            + "};\n";
+    code += indent + "Float pmf" + d + ";\n";
+    code += indent + "const int item" + d + " = SampleDiscrete(choice" + d + ", "
+            + UniformText(s, site.dimension) + ", &pmf" + d + ");\n";
+    // The branches by the item they take here, in order.
+    std::vector<std::pair<int, std::vector<std::size_t>>> children;
+    for (std::size_t b : group) {
+        const int item = s.branches[b].choices[depth].outcome;
+        if (children.empty() || children.back().first != item) {
+            children.push_back({item, {}});
+        }
+        children.back().second.push_back(b);
+    }
+    const std::string inner = indent + "    ";
+    const std::string pmfHere = (pmf.empty() ? "" : pmf + " * ") + "pmf" + d;
+    for (std::size_t i = 0; i < children.size(); ++i) {
+        const bool last = i + 1 == children.size();
+        code += indent + (i ? "} else " : "")
+                + (last && i > 0
+                       ? "{\n"
+                       : "if (item" + d + " == " + std::to_string(children[i].first) + ") {\n");
+        code += EmitSampleTree(s, children[i].second, depth + 1, pmfHere, inner, precision,
+                               temporaries);
+    }
+    code += indent + "}\n";
+    if (children.size() == 1) {
+        // A choice of one item always takes it; the return only keeps compilers from warning.
+        code += indent + "return {};\n";
+    }
+    return code;
+}
+
+void EmitSample(const StrategyKernel& s, Precision precision, std::string& out) {
+    const Names n = NamesOf(s);
+    std::vector<std::size_t> all;
+    for (std::size_t b = 0; b < s.branches.size(); ++b) {
+        all.push_back(b);
+    }
+    int temporaries = 0;
+    out += "// " + s.location + ": " + s.declaration + "\n";
+    out += SampleSignature(n) + " {\n"
+           + EmitSampleTree(s, all, 0, "", "    ", precision, temporaries) + "}\n\n";
+}
+
+// The pdf: the sum over the branches of their choices' probability times their guarded density.
 void EmitPdf(const StrategyKernel& s, Precision precision, std::string& out) {
     const Names n = NamesOf(s);
     ExpressionEmitter emitter(precision);
-    BindLeaves(emitter, s, /*withPoint=*/true);
+    BindLeaves(emitter, s, nullptr, /*withPoint=*/true);
     Scalarizer scalars;
-    const Expr pdf = Prepare(scalars.Scalar(s.form.pdf));
+    std::vector<Expr> terms;
+    for (const KernelBranch& b : s.branches) {
+        terms.push_back(symbolic::Mul(b.probability, b.form.pdf));
+    }
+    const Expr pdf = Prepare(scalars.Scalar(symbolic::Add(terms)));
     emitter.CountUses(pdf);
     const std::string value = emitter.Emit(pdf);
     out += PdfSignature(s, n) + " {\n" + emitter.Statements() + "    return " + value + ";\n}\n\n";
 }
 
+// The dimensions of a preimage of branch b: the engine's u_j at dimensions[j], the middle of
+// each choice's interval of the unit line at its dimension (where SampleDiscrete takes that
+// item), 0 at the dimensions the branch does not draw.
+std::vector<Expr> StrategyUniforms(const StrategyKernel& s, const KernelBranch& b,
+                                   const std::vector<Expr>& u) {
+    symbolic::Context& ctx = s.point->context();
+    std::vector<Expr> all(std::size_t(s.uniformCount), ctx.Literal(0));
+    for (std::size_t j = 0; j < b.dimensions.size(); ++j) {
+        all[std::size_t(b.dimensions[j])] = u[j];
+    }
+    for (const KernelChoice& c : b.choices) {
+        Expr before = ctx.Literal(0);
+        Expr total = ctx.Literal(0);
+        for (std::size_t i = 0; i < c.weights.size(); ++i) {
+            if (int(i) < c.outcome) {
+                before = symbolic::Add(before, c.weights[i]);
+            }
+            total = symbolic::Add(total, c.weights[i]);
+        }
+        const Expr half =
+            symbolic::Mul(ctx.Literal(symbolic::Rational(1, 2)), c.weights[std::size_t(c.outcome)]);
+        all[std::size_t(c.dimension)] = symbolic::Div(symbolic::Add(before, half), total);
+    }
+    return all;
+}
+
 void EmitInvert(const StrategyKernel& s, Precision precision, std::string& out) {
     const Names n = NamesOf(s);
     ExpressionEmitter emitter(precision);
-    BindLeaves(emitter, s, /*withPoint=*/true);
+    BindLeaves(emitter, s, nullptr, /*withPoint=*/true);
     Scalarizer scalars;
     std::vector<Expr> guards;
     std::vector<std::vector<Expr>> preimages;
-    for (std::size_t k = 0; k < s.form.guards.size(); ++k) {
-        const Expr guard = Prepare(scalars.Scalar(s.form.guards[k]));
-        if (guard->IsLiteral(symbolic::Rational(0))) {
-            continue; // a branch no point reaches (u outside the unit cube)
-        }
-        guards.push_back(guard);
-        emitter.CountUses(guards.back());
-        preimages.emplace_back();
-        for (Expr u : s.form.inverse.preimages[k].u) {
-            preimages.back().push_back(Prepare(scalars.Scalar(u)));
-            emitter.CountUses(preimages.back().back());
+    for (const KernelBranch& b : s.branches) {
+        for (std::size_t k = 0; k < b.form.guards.size(); ++k) {
+            const Expr guard = Prepare(scalars.Scalar(b.form.guards[k]));
+            if (guard->IsLiteral(symbolic::Rational(0))) {
+                continue; // a branch no point reaches (u outside the unit cube)
+            }
+            guards.push_back(guard);
+            emitter.CountUses(guards.back());
+            preimages.emplace_back();
+            for (Expr u : StrategyUniforms(s, b, b.form.inverse.preimages[k].u)) {
+                preimages.back().push_back(Prepare(scalars.Scalar(u)));
+                emitter.CountUses(preimages.back().back());
+            }
         }
     }
     std::string body = "    int n = 0;\n";
@@ -245,8 +404,7 @@ void EmitInvert(const StrategyKernel& s, Precision precision, std::string& out) 
         const std::string guard = emitter.Emit(guards[k]);
         const std::vector<std::string> u = EmitAll(emitter, preimages[k]);
         body += "    if (" + guard + ") {\n        u[n++] = "
-                + (u.size() == 1 ? u.front() : Construct(Shape::Vector(int(u.size())), u))
-                + ";\n    }\n";
+                + (u.size() == 1 ? u.front() : n.uniforms + "{" + Join(u) + "}") + ";\n    }\n";
     }
     out += InvertSignature(s, n) + " {\n" + emitter.Statements() + body + "    return n;\n}\n\n";
 }
@@ -282,6 +440,7 @@ CppFiles EmitCpp(const ModuleKernels& module, Precision precision) {
         "#pragma once\n\n#include \"math/kernel.h\"\n\nnamespace " + module.cppNamespace + " {\n\n";
     h += "using Float = " + f + ";\n";
     h += "using Vec2 = aether::kernel::Types<Float>::Vec2;\n";
+    h += "using Vec4 = aether::kernel::Vec4<Float>;\n";
     h += "using Vec3 = aether::kernel::Types<Float>::Vec3;\n";
     h += "using Mat3 = aether::kernel::Mat3<Float>;\n\n";
     for (const StrategyKernel& s : module.strategies) {
@@ -295,6 +454,9 @@ CppFiles EmitCpp(const ModuleKernels& module, Precision precision) {
     c += "namespace " + module.cppNamespace + " {\n\n";
     c += "using aether::kernel::SafeAcos;\nusing aether::kernel::SafeAsin;\n";
     c += "using aether::kernel::SafeSqrt;\nusing aether::kernel::Sign;\n";
+    if (std::any_of(module.strategies.begin(), module.strategies.end(), HasChoices)) {
+        c += "using aether::kernel::SampleDiscrete;\n";
+    }
     c += "[[maybe_unused]] constexpr Float kPi = aether::kernel::kPi<Float>;\n\n";
     for (const StrategyKernel& s : module.strategies) {
         EmitSample(s, precision, c);

@@ -3,6 +3,9 @@
 //   NAMESample SampleNAME(U u, parameters...);          x = f(u) and its density
 //   Float NAMEPDF(Out x, parameters...);                 the density at any point
 //   int InvertNAME(Out x, parameters..., U* u);          the preimages that pass the guard
+// A strategy with discrete choices samples each choice from a table of its weights
+// (kernel::SampleDiscrete) and then its branch's map; its pdf is the sum over the branches of
+// the choices' probability times the branch's density, each 0 where the branch's guard fails.
 // with NAME in CamelCase (pbrt's Sample.../...PDF/Invert... naming), Out and U the value types
 // of the output and the uniforms in the chosen precision. Output is deterministic: the same
 // input gives byte-identical files.
@@ -16,16 +19,35 @@
 
 namespace aether::codegen::cpp {
 
+// A discrete choice on a branch's way: the uniform dimension it draws, its items' weights and
+// the item the branch takes.
+struct KernelChoice {
+    int dimension = 0;
+    std::vector<symbolic::Expr> weights;
+    int outcome = 0;
+};
+
+// One combination of choices: its continuous map in the engine's uniforms u0, u1, ..., which
+// stand for the strategy's dimensions `dimensions`, the probability of its choices, its pdf.
+struct KernelBranch {
+    std::vector<KernelChoice> choices;
+    symbolic::Expr probability;
+    symbolic::Expr output;
+    std::vector<int> dimensions;
+    symbolic::PdfForm form;
+};
+
 struct StrategyKernel {
     std::string name;        // as in the source: cosine_hemisphere
     std::string location;    // where it is defined: hemisphere.aeth:13
     std::string declaration; // its signature as written, for the comment
     int uniformCount = 0;
     std::vector<symbolic::Expr> parameters; // in declaration order
-    symbolic::Expr output;
     symbolic::Expr point;
-    symbolic::PdfForm form;
-    bool oneToOne = false; // the density at the sample is the pdf at the sampled point
+    std::vector<KernelBranch> branches; // one, without choices, for most strategies
+    bool oneToOne = false; // the choices' probability times the density at the sample is the pdf
+
+    symbolic::Shape OutputShape() const { return point->shape(); }
 };
 
 struct ModuleKernels {

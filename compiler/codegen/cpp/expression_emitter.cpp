@@ -101,8 +101,8 @@ std::string ExpressionEmitter::Atom(Expr e) {
 
 std::string ExpressionEmitter::Define(Expr e, const std::string& text) {
     const std::string name = "t" + std::to_string(temporaries_++);
-    statements_ += std::string("    const ") + (e->shape().IsBool() ? "bool " : "Float ") + name
-                   + " = " + text + ";\n";
+    statements_ += indent_ + "const " + (e->shape().IsBool() ? "bool " : "Float ") + name + " = "
+                   + text + ";\n";
     emitted_[e.get()] = {name, kAtomic};
     return name;
 }

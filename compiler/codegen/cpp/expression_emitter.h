@@ -8,6 +8,7 @@
 
 #include <string>
 #include <unordered_map>
+#include <utility>
 
 namespace aether::codegen::cpp {
 
@@ -18,7 +19,11 @@ std::string FloatLiteral(double value, Precision precision);
 
 class ExpressionEmitter {
 public:
-    explicit ExpressionEmitter(Precision precision) : precision_(precision) {}
+    // Statements are indented by `indent`; temporaries are numbered from `firstTemporary`, so
+    // that emitters of nested blocks of one function never shadow each other's names.
+    explicit ExpressionEmitter(Precision precision, std::string indent = "    ",
+                               int firstTemporary = 0)
+        : precision_(precision), indent_(std::move(indent)), temporaries_(firstTemporary) {}
 
     // How leaves are spelled: uniform j, and a parameter (scalar) or its components
     // (`name.x`, `name[c].y` for the columns of a matrix).
@@ -33,6 +38,8 @@ public:
     // define the temporaries it uses are appended to Statements().
     std::string Emit(symbolic::Expr e);
     const std::string& Statements() const { return statements_; }
+    // The number the next temporary would get.
+    int NextTemporary() const { return temporaries_; }
 
 private:
     struct Text {
@@ -51,6 +58,7 @@ private:
     std::string Leaf(symbolic::Expr e);
 
     Precision precision_;
+    std::string indent_;
     std::unordered_map<int, std::string> uniforms_;
     std::unordered_map<std::string, std::string> parameters_;
     std::unordered_map<const symbolic::Node*, int> uses_;
