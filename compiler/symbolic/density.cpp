@@ -47,6 +47,10 @@ Expr Reexpress(Expr density, Expr output, Expr point) {
         if (!IsConstant(c)) {
             r.emplace(c, p);
             components.emplace_back(c, p);
+            // A component that is the negation of an expression gives that expression too: the
+            // lower hemisphere's z = -sqrt(1 - u0) makes sqrt(1 - u0) = -z, not a cancelling
+            // sqrt(1 - x^2 - y^2).
+            r.emplace(Simplify(Neg(c)), Neg(p));
         }
     }
     // b^r where a component is b^s: (b^s)^(r/s), valid as b >= 0 wherever b^s is real.

@@ -51,3 +51,15 @@ foreach(precision f32 f64)
         AETHER_GENERATED_${precision_upper})
     catch_discover_tests(stats-generated-${precision} TEST_PREFIX "stats ${precision}: ")
 endforeach()
+
+# Strategies with discrete choices, generated in both precisions.
+foreach(precision f32 f64)
+    aeth_add_library(aether_stats_choice_${precision}
+        SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/choice.aeth
+        PRECISION ${precision} NAMESPACE aeth::generated)
+    target_link_libraries(aether_stats_choice_${precision} PRIVATE aether_warnings)
+    add_executable(stats-choice-${precision} generated_choice_test.cpp)
+    target_link_libraries(stats-choice-${precision} PRIVATE aether_stats aether_catch_main
+        aether_warnings aether_stats_choice_${precision})
+    catch_discover_tests(stats-choice-${precision} TEST_PREFIX "stats ${precision}: ")
+endforeach()
