@@ -16,6 +16,7 @@ aether_add_benchmark(bench_symbolic SOURCES symbolic_bench.cpp DEPENDS aether_sy
 # Generated strategies against the same closed forms written by hand.
 aeth_add_library(aether_bench_stdlib PRECISION f32 NAMESPACE aeth::generated
     SOURCES
+        ${PROJECT_SOURCE_DIR}/stdlib/sampling/environment.aeth
         ${PROJECT_SOURCE_DIR}/stdlib/sampling/hemisphere.aeth
         ${PROJECT_SOURCE_DIR}/stdlib/sampling/triangle.aeth
         ${PROJECT_SOURCE_DIR}/stdlib/bsdf/microfacet.aeth)

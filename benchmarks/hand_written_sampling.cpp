@@ -1,5 +1,6 @@
 #include "hand_written_sampling.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -75,6 +76,23 @@ DirectionSample SampleGGXNormal(Vec2f u, float alpha) {
     const float cosTheta = 1 / std::sqrt(1 + tan2);
     const Vec3f h = FromSpherical(cosTheta, 2 * kPi * u.y);
     return {h, GGXNormalPDF(h, alpha)};
+}
+
+DirectionSample SampleEnvironment(rt::Vec2f u, const kernel::PiecewiseConstant2D<float>& table) {
+    float mapPdf;
+    const rt::Vec2f uv = table.Sample(u, &mapPdf);
+    const float phi = 2 * kPi * uv.x, theta = kPi * uv.y;
+    const float sinTheta = std::sin(theta);
+    const rt::Vec3f x{std::sin(phi) * sinTheta, std::cos(theta), -std::cos(phi) * sinTheta};
+    return {x, sinTheta == 0 ? 0 : mapPdf / (2 * kPi * kPi * sinTheta)};
+}
+
+float EnvironmentPDF(rt::Vec3f x, const kernel::PiecewiseConstant2D<float>& table) {
+    float u = std::atan2(x.x, -x.z) / (2 * kPi);
+    u = u < 0 ? u + 1 : u;
+    const float v = std::acos(std::clamp(x.y, -1.0f, 1.0f)) / kPi;
+    const float sinTheta = std::sqrt(std::max(0.0f, 1 - x.y * x.y));
+    return sinTheta == 0 ? 0 : table.PDF({u, v}) / (2 * kPi * kPi * sinTheta);
 }
 
 } // namespace aether::bench

@@ -2,6 +2,7 @@
 // own translation unit like the generated code they are compared with (so both pay one call).
 #pragma once
 
+#include "math/piecewise_constant.h"
 #include "math/vector.h"
 
 namespace aether::bench {
@@ -22,5 +23,10 @@ float BeckmannNormalPDF(rt::Vec3f h, float alpha);
 
 DirectionSample SampleGGXNormal(rt::Vec2f u, float alpha);
 float GGXNormalPDF(rt::Vec3f h, float alpha);
+
+// A direction through a table over a latitude-longitude map (Mitsuba's layout: y up,
+// phi = atan2(x, -z)), as pbrt-v4's image infinite light samples it.
+DirectionSample SampleEnvironment(rt::Vec2f u, const kernel::PiecewiseConstant2D<float>& table);
+float EnvironmentPDF(rt::Vec3f x, const kernel::PiecewiseConstant2D<float>& table);
 
 } // namespace aether::bench

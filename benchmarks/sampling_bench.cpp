@@ -2,6 +2,7 @@
 // forms written by hand (hand_written_sampling.cpp): one Sample and one PDF at the sampled
 // point per iteration, over a fixed table of uniform samples. Report "generated / hand-written"
 // time per pair for each strategy.
+#include "environment.h"
 #include "hand_written_sampling.h"
 #include "hemisphere.h"
 #include "microfacet.h"
@@ -9,6 +10,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -97,6 +99,38 @@ void BM_GGXNormal_HandWritten(benchmark::State& s) {
     });
 }
 
+// A 256 x 128 map: a sky gradient and a sun, times sin(theta), as a renderer builds it.
+const aether::kernel::PiecewiseConstant2D<float>& Environment() {
+    static const aether::kernel::PiecewiseConstant2D<float> table = [] {
+        constexpr int nu = 256, nv = 128;
+        std::vector<float> w;
+        for (int j = 0; j < nv; ++j) {
+            for (int i = 0; i < nu; ++i) {
+                const float u = (float(i) + 0.5f) / nu, v = (float(j) + 0.5f) / nv;
+                const float d2 = (u - 0.3f) * (u - 0.3f) + (v - 0.3f) * (v - 0.3f);
+                w.push_back((1 + v + 50 * std::exp(-d2 / 0.001f)) * std::sin(3.14159265f * v));
+            }
+        }
+        return aether::kernel::PiecewiseConstant2D<float>(w, nu, nv);
+    }();
+    return table;
+}
+
+void BM_Environment_Generated(benchmark::State& s) {
+    const auto& table = Environment();
+    Run(s, [&](Vec2f u) {
+        const auto r = gen::SampleEnvironmentDirection(u, table);
+        return r.pdf + gen::EnvironmentDirectionPDF(r.x, table);
+    });
+}
+void BM_Environment_HandWritten(benchmark::State& s) {
+    const auto& table = Environment();
+    Run(s, [&](Vec2f u) {
+        const auto r = hand::SampleEnvironment(u, table);
+        return r.pdf + hand::EnvironmentPDF(r.x, table);
+    });
+}
+
 } // namespace
 
 BENCHMARK(BM_CosineHemisphere_Generated);
@@ -107,3 +141,5 @@ BENCHMARK(BM_BeckmannNormal_Generated);
 BENCHMARK(BM_BeckmannNormal_HandWritten);
 BENCHMARK(BM_GGXNormal_Generated);
 BENCHMARK(BM_GGXNormal_HandWritten);
+BENCHMARK(BM_Environment_Generated);
+BENCHMARK(BM_Environment_HandWritten);

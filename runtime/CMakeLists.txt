@@ -55,6 +55,7 @@ aether_add_unit_tests(aether_rt_tests
         film/film_test.cpp
         film/splat_film_test.cpp
         math/frame_test.cpp
+        math/piecewise_constant_test.cpp
         math/transform_test.cpp
         math/vector_test.cpp
         raycast/embree_raycaster_test.cpp

@@ -139,12 +139,16 @@ ExitCode RunCompile(const CompileOptions& opts, std::ostream& err) {
             k.declaration = Declaration(*strategy, *module.file);
             k.uniformCount = derived->lowered.uniformCount;
             k.parameters = derived->lowered.parameters;
+            k.tables = derived->lowered.tables;
             k.point = derived->point;
             for (std::size_t b = 0; b < derived->forms.size(); ++b) {
                 const lower::LoweredBranch& branch = derived->lowered.branches[b];
                 codegen::cpp::KernelBranch kb;
                 for (const lower::DiscreteChoice& c : branch.choices) {
                     kb.choices.push_back({c.dimension, c.weights, c.outcome});
+                }
+                for (const lower::TableWarp& w : branch.warps) {
+                    kb.warps.push_back({w.table, w.dimension, w.count});
                 }
                 kb.probability = lower::ChoiceProbability(branch, ctx);
                 kb.output = branch.output;

@@ -53,6 +53,7 @@ public:
         for (;;) {
             nextUniform_ = 0;
             choices_.clear();
+            warps_.clear();
             scopes_.assign(1, scope);
             const Expr output = LowerBody(*s.body, s.name.range);
             result.uniformCount = std::max(result.uniformCount, nextUniform_);
@@ -76,6 +77,7 @@ public:
             plan_.push_back(choices_[size_t(k)].outcome + 1);
         }
         scopes_.clear();
+        result.tables = tables_;
         return result;
     }
 
@@ -286,6 +288,11 @@ private:
     }
 
     Expr ParameterExpr(const Parameter& p) {
+        const auto* table = p.type->As<NamedType>();
+        if (table && (table->name.name == "Table1D" || table->name.name == "Table2D")) {
+            tables_[p.name.name] = table->name.name == "Table1D" ? 1 : 2;
+            return Tag(ctx_.Parameter(p.name.name, Shape::Scalar()), p.range);
+        }
         const auto shape = ShapeOf(*p.type);
         if (!shape) {
             Fail(p.range, "parameters of this type are not lowered to the symbolic engine yet");
@@ -378,6 +385,8 @@ private:
     int inlineDepth_ = 0;
     std::vector<int> plan_;               // outcomes this run takes, by choice in order
     std::vector<DiscreteChoice> choices_; // the choices this run has met
+    std::vector<TableWarp> warps_;        // the tables this run has sampled
+    std::map<std::string, int> tables_;   // the strategy's table parameters
 };
 
 Expr Lowering::VisitCall(const CallExpr& e) {
@@ -453,7 +462,7 @@ Expr Lowering::Choose(const CallExpr& e) {
 
 // The run's output with its uniforms renumbered to the dimensions it uses, in order.
 LoweredBranch Lowering::Branch(Expr output) {
-    LoweredBranch branch{choices_, output, {}};
+    LoweredBranch branch{choices_, warps_, output, {}};
     symbolic::Replacements renumber;
     const std::uint64_t mask = output->uniformMask();
     for (int d = 0; d < 64; ++d) {
@@ -470,6 +479,14 @@ LoweredBranch Lowering::Branch(Expr output) {
         renumber.emplace(ctx_.Uniform(d), ctx_.Uniform(int(branch.dimensions.size())));
         branch.dimensions.push_back(d);
     }
+    for (const TableWarp& w : warps_) {
+        for (int d = w.dimension; d < w.dimension + w.count; ++d) {
+            if (!((mask >> d) & 1)) {
+                Fail(w.range, "the value does not use every component of this sample, so its "
+                              "density is not the table's");
+            }
+        }
+    }
     branch.output = symbolic::Substitute(output, renumber);
     return branch;
 }
@@ -478,6 +495,22 @@ LoweredBranch Lowering::Branch(Expr output) {
 // transpose, which is its inverse for an orthonormal frame).
 Expr Lowering::CallMethod(const CallExpr& e, const MemberExpr& callee) {
     const std::string& name = callee.member.name;
+    if (name == "sample") {
+        const Expr table = Visit(*callee.base);
+        const auto it =
+            table->Is(symbolic::NodeKind::Parameter) ? tables_.find(table->name()) : tables_.end();
+        if (it == tables_.end() || !e.arguments.empty()) {
+            Fail(callee.member.range,
+                 "'sample' is a method of a table parameter, without arguments");
+        }
+        TableWarp warp{it->first, nextUniform_, it->second, e.range};
+        warps_.push_back(warp);
+        std::vector<Expr> components;
+        for (int i = 0; i < warp.count; ++i) {
+            components.push_back(Uniform());
+        }
+        return warp.count == 1 ? components.front() : symbolic::MakeVector(std::move(components));
+    }
     if (name == "to_world" || name == "to_local") {
         Expr frame = Visit(*callee.base);
         const std::vector<Expr> args = Arguments(e);
@@ -618,7 +651,14 @@ Expr ChoiceProbability(const LoweredBranch& branch, symbolic::Context& context) 
         for (Expr w : c.weights) {
             total = symbolic::Add(total, w);
         }
-        p = symbolic::Mul(p, symbolic::Div(c.weights[size_t(c.outcome)], total));
+        // Weights that may all be 0 choose nothing: probability 0, not 0 / 0.
+        Expr share = symbolic::Div(c.weights[size_t(c.outcome)], total);
+        total = symbolic::Simplify(total);
+        if (!(total->IsLiteral() && total->value().Sign() > 0)) {
+            share = symbolic::Select(symbolic::Lt(context.Literal(0), total), share,
+                                     context.Literal(0));
+        }
+        p = symbolic::Mul(p, share);
     }
     return symbolic::Simplify(p);
 }

@@ -9,6 +9,7 @@
 #include "symbolic/context.h"
 #include "symbolic/expr.h"
 
+#include <map>
 #include <string>
 #include <variant>
 #include <vector>
@@ -38,16 +39,28 @@ struct DiscreteChoice {
     frontend::SourceRange range;
 };
 
+// `table.sample()` on a branch's way: the dimensions [dimension, dimension + count) it draws
+// are warped by the table (a piecewise-constant density on [0, 1)^count) before the map
+// uses them. The engine sees them as uniforms; the table's density multiplies the map's.
+struct TableWarp {
+    std::string table; // the parameter's name
+    int dimension = 0;
+    int count = 1;
+    frontend::SourceRange range;
+};
+
 // One combination of discrete choices and the continuous map that follows from it. The map is
 // written in u0, u1, ... for the engine: u_j stands for the strategy's uniform dimension
 // dimensions[j] (choices draw dimensions of their own, and if-branches reuse theirs).
 struct LoweredBranch {
     std::vector<DiscreteChoice> choices; // in the order drawn
+    std::vector<TableWarp> warps;
     symbolic::Expr output;
     std::vector<int> dimensions;
 };
 
-// The probability of a branch's choices: the product of w_outcome / sum(w) over them.
+// The probability of a branch's choices: the product of w_outcome / sum(w) over them (0 for a
+// choice whose weights are all 0, which Sample never takes).
 symbolic::Expr ChoiceProbability(const LoweredBranch& branch, symbolic::Context& context);
 
 struct LoweredStrategy {
@@ -56,6 +69,9 @@ struct LoweredStrategy {
     std::vector<LoweredBranch> branches;
     int uniformCount = 0;                   // dimensions drawn: the most any branch draws
     std::vector<symbolic::Expr> parameters; // in declaration order
+    // The parameters that are tables, by name, with their dimension (1 or 2). In `parameters`
+    // they are scalar placeholders that no expression uses.
+    std::map<std::string, int> tables;
 
     bool HasChoices() const { return branches.size() > 1 || !branches.front().choices.empty(); }
     // The continuous map of a strategy without choices, in its own dimensions u0, u1, ...

@@ -347,6 +347,11 @@ CallTyping TypeMethodCall(const Type* base, std::string_view member,
     if (base->Is(TypeKind::Runtime) && base->runtime == RuntimeKind::Film && member == "record") {
         return expect({types.Vector(2), types.Rgb()}, types.Void());
     }
+    // A table's sample draws its own uniforms (one per dimension) and warps them to follow it.
+    if (base->Is(TypeKind::Runtime) && member == "sample"
+        && (base->runtime == RuntimeKind::Table1D || base->runtime == RuntimeKind::Table2D)) {
+        return expect({}, base->runtime == RuntimeKind::Table1D ? types.Float() : types.Vector(2));
+    }
     if (base->Is(TypeKind::Runtime) && base->runtime == RuntimeKind::Frame
         && (member == "to_world" || member == "to_local")) {
         return expect({types.Vector(3)}, types.Vector(3));

@@ -24,6 +24,8 @@ constexpr std::array kBuiltins = {
     Builtin{"Path", K::Type, C::Anywhere},
     Builtin{"Scene", K::Type, C::Anywhere},
     Builtin{"Triangle", K::Type, C::Anywhere},
+    Builtin{"Table1D", K::Type, C::Anywhere},
+    Builtin{"Table2D", K::Type, C::Anywhere},
     // Constants.
     Builtin{"pi", K::Constant, C::Anywhere},
     // Math: scalars (and componentwise on vectors).

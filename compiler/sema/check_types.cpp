@@ -59,7 +59,9 @@ const Type* BodyChecker::BuiltinType(const std::string& name) {
         {"Vertex", RuntimeKind::Vertex},
         {"Path", RuntimeKind::Path},
         {"Scene", RuntimeKind::Scene},
-        {"Triangle", RuntimeKind::Triangle}};
+        {"Triangle", RuntimeKind::Triangle},
+        {"Table1D", RuntimeKind::Table1D},
+        {"Table2D", RuntimeKind::Table2D}};
     if (name == "bool") {
         return types_.Bool();
     }

@@ -22,6 +22,10 @@ const char* RuntimeName(RuntimeKind k) {
         return "Film";
     case RuntimeKind::Candidate:
         return "Candidate";
+    case RuntimeKind::Table1D:
+        return "Table1D";
+    case RuntimeKind::Table2D:
+        return "Table2D";
     }
     return "?";
 }

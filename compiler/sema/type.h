@@ -29,7 +29,7 @@ enum class TypeKind : uint8_t {
     Vector, // vec2, vec3, vec4
     Mat3,
     Rgb,
-    Runtime, // Frame, Vertex, Path, Scene, Triangle, Film, Candidate
+    Runtime, // Frame, Vertex, Path, Scene, Triangle, Film, Candidate, Table1D, Table2D
     Struct,
     Array,
     Tuple,
@@ -37,7 +37,17 @@ enum class TypeKind : uint8_t {
     Module,   // an import alias
 };
 
-enum class RuntimeKind : uint8_t { Frame, Vertex, Path, Scene, Triangle, Film, Candidate };
+enum class RuntimeKind : uint8_t {
+    Frame,
+    Vertex,
+    Path,
+    Scene,
+    Triangle,
+    Film,
+    Candidate,
+    Table1D, // a piecewise-constant density on [0, 1) from the runtime (lights by power)
+    Table2D, // one on [0, 1)^2 (an environment map's luminance)
+};
 enum class CallableKind : uint8_t { Function, Strategy, Mutation };
 
 struct Type {

@@ -1,14 +1,15 @@
 #!/bin/sh
-# The C++ that aethc generates for the whole standard library, in both precisions, compiles
-# warning-free (-Wall -Wextra -Werror) with each given compiler.
+# The C++ that aethc generates for the whole standard library and the statistical tests'
+# modules (choices), in both precisions, compiles warning-free (-Wall -Wextra -Werror) with
+# each given compiler.
 # Usage: generated_code_compiles.sh AETHC SOURCE_DIR WORK_DIR CXX...
 set -eu
 aethc=$1 source=$2 work=$3
 shift 3
 rm -rf "$work" && mkdir -p "$work"
 for precision in f32 f64; do
-    "$aethc" compile $(find "$source/stdlib" -name '*.aeth' | sort) -o "$work/$precision" \
-        --precision "$precision"
+    "$aethc" compile $(find "$source/stdlib" "$source/tests/stats" -name '*.aeth' | sort) \
+        -o "$work/$precision" --precision "$precision"
     for cxx in "$@"; do
         for file in "$work/$precision"/*.cpp; do
             "$cxx" -std=c++20 -Wall -Wextra -Wpedantic -Wshadow -Werror -O1 -I "$source/runtime" \

@@ -63,3 +63,15 @@ foreach(precision f32 f64)
         aether_warnings aether_stats_choice_${precision})
     catch_discover_tests(stats-choice-${precision} TEST_PREFIX "stats ${precision}: ")
 endforeach()
+
+# The environment-map strategy, through a table of the runtime's, in both precisions.
+foreach(precision f32 f64)
+    aeth_add_library(aether_stats_table_${precision}
+        SOURCES ${PROJECT_SOURCE_DIR}/stdlib/sampling/environment.aeth
+        PRECISION ${precision} NAMESPACE aeth::generated)
+    target_link_libraries(aether_stats_table_${precision} PRIVATE aether_warnings)
+    add_executable(stats-table-${precision} generated_table_test.cpp)
+    target_link_libraries(stats-table-${precision} PRIVATE aether_stats aether_catch_main
+        aether_warnings aether_stats_table_${precision})
+    catch_discover_tests(stats-table-${precision} TEST_PREFIX "stats ${precision}: ")
+endforeach()

@@ -24,8 +24,8 @@ const char* const kComponents[] = {"x", "y", "z", "w"};
 std::string CppName(const std::string& name) {
     static const std::set<std::string> reserved = {
         // Names of the generated code.
-        "u", "n", "value", "Float", "Vec2", "Vec3", "Vec4", "Mat3", "kPi", "SafeSqrt", "SafeAsin",
-        "SafeAcos", "Sign", "std", "aether",
+        "u", "n", "value", "Float", "Vec2", "Vec3", "Vec4", "Mat3", "Table1D", "Table2D", "pdf",
+        "warpDensity", "kPi", "SafeSqrt", "SafeAsin", "SafeAcos", "Sign", "std", "aether",
         // C++ keywords that are identifiers in the language.
         "alignas", "alignof", "and", "asm", "auto", "bitand", "bitor", "bool", "break", "case",
         "catch", "char", "class", "compl", "concept", "const", "consteval", "constexpr",
@@ -37,14 +37,16 @@ std::string CppName(const std::string& name) {
         "switch", "template", "this", "throw", "true", "try", "typedef", "typeid", "typename",
         "union", "unsigned", "using", "virtual", "void", "volatile", "while", "xor"};
     // Temporaries are t0, t1, ...; choice tables, their probabilities and items choice0,
-    // pmf0, item0, ...
+    // pmf0, item0, ...; tables' samples, densities and inverses warp0, warp0Pdf, unwarped0.
     const auto numbered = [&](const std::string& prefix) {
         return name.size() > prefix.size() && name.compare(0, prefix.size(), prefix) == 0
                && std::all_of(name.begin() + std::ptrdiff_t(prefix.size()), name.end(),
                               [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
     };
-    const bool generated =
-        numbered("t") || numbered("choice") || numbered("pmf") || numbered("item");
+    const bool generated = numbered("t") || numbered("choice") || numbered("pmf")
+                           || numbered("item") || numbered("warp") || numbered("unwarped")
+                           || (name.size() > 7 && name.compare(0, 4, "warp") == 0
+                               && name.compare(name.size() - 3, 3, "Pdf") == 0);
     return reserved.count(name) || generated ? name + "_" : name;
 }
 
@@ -74,6 +76,10 @@ std::string UniformType(int count) {
 std::string Arguments(const StrategyKernel& s) {
     std::string a;
     for (Expr p : s.parameters) {
+        if (const auto table = s.tables.find(p->name()); table != s.tables.end()) {
+            a += ", const Table" + std::to_string(table->second) + "D& " + CppName(p->name());
+            continue;
+        }
         const std::string type = TypeOf(p->shape());
         a += ", " + (p->shape().IsMatrix() ? "const " + type + "&" : type) + " "
              + CppName(p->name());
@@ -104,6 +110,32 @@ void BindLeaves(ExpressionEmitter& emitter, const StrategyKernel& s, const Kerne
     if (withPoint) {
         emitter.BindParameter(s.point->name(), CppName(s.point->name()));
     }
+}
+
+// The engine's index of the strategy's dimension d in branch b.
+int EngineIndex(const KernelBranch& b, int d) {
+    const auto it = std::find(b.dimensions.begin(), b.dimensions.end(), d);
+    if (it == b.dimensions.end()) {
+        throw std::logic_error("emit: a table's dimension is not one of its branch's");
+    }
+    return int(it - b.dimensions.begin());
+}
+
+// A value of `count` scalars: "a" or "Vec2{a, b}".
+std::string Pack(const std::vector<std::string>& parts) {
+    if (parts.size() == 1) {
+        return parts.front();
+    }
+    std::string s = "Vec" + std::to_string(parts.size()) + "{";
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        s += (i ? ", " : "") + parts[i];
+    }
+    return s + "}";
+}
+
+// The components of a packed value named `name`: "name" or "name.x", "name.y".
+std::string Unpack(const std::string& name, int count, int i) {
+    return count == 1 ? name : name + "." + kComponents[i];
 }
 
 std::string Join(const std::vector<std::string>& parts) {
@@ -234,6 +266,23 @@ std::string EmitSampleLeaf(const StrategyKernel& s, const KernelBranch& b, const
     const Names n = NamesOf(s);
     ExpressionEmitter emitter(precision, indent, temporaries);
     BindLeaves(emitter, s, &b, /*withPoint=*/false);
+    // Each table warps its dimensions first; the map reads the warped values.
+    std::string warps;
+    std::string warpPdfs;
+    for (std::size_t i = 0; i < b.warps.size(); ++i) {
+        const KernelWarp& w = b.warps[i];
+        const std::string name = "warp" + std::to_string(i);
+        std::vector<std::string> u;
+        for (int c = 0; c < w.count; ++c) {
+            u.push_back(UniformText(s, w.dimension + c));
+            emitter.BindUniform(EngineIndex(b, w.dimension + c), Unpack(name, w.count, c));
+        }
+        warps += indent + "Float " + name + "Pdf;\n" + indent + "const "
+                 + (w.count == 1 ? std::string("Float") : "Vec" + std::to_string(w.count)) + " "
+                 + name + " = " + CppName(w.table) + ".Sample(" + Pack(u) + ", &" + name
+                 + "Pdf);\n";
+        warpPdfs += name + "Pdf * ";
+    }
     Scalarizer scalars;
     const std::vector<Expr> x = Components(scalars, b.output);
     for (Expr c : x) {
@@ -248,8 +297,8 @@ std::string EmitSampleLeaf(const StrategyKernel& s, const KernelBranch& b, const
     std::string code;
     if (s.oneToOne) {
         const std::string pdf = emitter.Emit(density);
-        code = emitter.Statements() + indent + "return {" + Construct(s.OutputShape(), xs) + ", "
-               + (pmf.empty() ? "" : pmf + " * ") + pdf + "};\n";
+        code = warps + emitter.Statements() + indent + "return {" + Construct(s.OutputShape(), xs)
+               + ", " + (pmf.empty() ? "" : pmf + " * ") + warpPdfs + pdf + "};\n";
     } else {
         // Several preimages may reach x (the branches of a mixture overlap): the density at x
         // is their sum, which only the pdf knows.
@@ -257,7 +306,7 @@ std::string EmitSampleLeaf(const StrategyKernel& s, const KernelBranch& b, const
         for (Expr p : s.parameters) {
             call += ", " + CppName(p->name());
         }
-        code = emitter.Statements() + indent + "const " + n.out
+        code = warps + emitter.Statements() + indent + "const " + n.out
                + " value = " + Construct(s.OutputShape(), xs) + ";\n" + indent + "return {value, "
                + call + ")};\n";
     }
@@ -336,7 +385,67 @@ void EmitSample(const StrategyKernel& s, Precision precision, std::string& out) 
 }
 
 // The pdf: the sum over the branches of their choices' probability times their guarded density.
+bool HasWarps(const StrategyKernel& s) {
+    return std::any_of(s.branches.begin(), s.branches.end(),
+                       [](const KernelBranch& b) { return !b.warps.empty(); });
+}
+
+// With tables, term by term: each preimage that passes its guard adds its density times the
+// tables' densities at its warped uniforms (a lookup the expressions cannot hold).
+void EmitPdfWithWarps(const StrategyKernel& s, Precision precision, std::string& out) {
+    const Names n = NamesOf(s);
+    ExpressionEmitter emitter(precision);
+    BindLeaves(emitter, s, nullptr, /*withPoint=*/true);
+    Scalarizer scalars;
+    struct Term {
+        Expr guard, weight;
+        std::vector<std::pair<std::string, std::vector<Expr>>> lookups; // table, warped u
+    };
+    std::vector<Term> terms;
+    for (const KernelBranch& b : s.branches) {
+        for (std::size_t k = 0; k < b.form.guards.size(); ++k) {
+            Term t{Prepare(scalars.Scalar(b.form.guards[k])),
+                   Prepare(scalars.Scalar(symbolic::Mul(b.probability, b.form.densities[k]))),
+                   {}};
+            if (t.guard->IsLiteral(symbolic::Rational(0))) {
+                continue;
+            }
+            emitter.CountUses(t.guard);
+            emitter.CountUses(t.weight);
+            for (const KernelWarp& w : b.warps) {
+                std::vector<Expr> u;
+                for (int c = 0; c < w.count; ++c) {
+                    u.push_back(Prepare(scalars.Scalar(b.form.inverse.preimages[k].u[std::size_t(
+                        EngineIndex(b, w.dimension + c))])));
+                    emitter.CountUses(u.back());
+                }
+                t.lookups.emplace_back(w.table, std::move(u));
+            }
+            terms.push_back(std::move(t));
+        }
+    }
+    // A table's density of 0 makes the term 0 even where the map's density is unbounded (the
+    // poles of a latitude-longitude map), where the product would be 0 * inf.
+    std::string body = "    Float pdf = 0;\n";
+    for (const Term& t : terms) {
+        std::string lookups;
+        for (const auto& [table, u] : t.lookups) {
+            lookups += (lookups.empty() ? "" : " * ") + CppName(table) + ".PDF("
+                       + Pack(EmitAll(emitter, u)) + ")";
+        }
+        const std::string weight = emitter.Emit(t.weight);
+        body += "    if (" + emitter.Emit(t.guard) + ") {\n        const Float warpDensity = "
+                + lookups + ";\n        if (warpDensity > 0) {\n            pdf += warpDensity * "
+                + weight + ";\n        }\n    }\n";
+    }
+    out += PdfSignature(s, n) + " {\n" + emitter.Statements() + body + "    return pdf;\n}\n\n";
+}
+
 void EmitPdf(const StrategyKernel& s, Precision precision, std::string& out) {
+    if (HasWarps(s)) {
+        EmitPdfWithWarps(s, precision, out);
+        return;
+    }
     const Names n = NamesOf(s);
     ExpressionEmitter emitter(precision);
     BindLeaves(emitter, s, nullptr, /*withPoint=*/true);
@@ -384,12 +493,20 @@ void EmitInvert(const StrategyKernel& s, Precision precision, std::string& out) 
     Scalarizer scalars;
     std::vector<Expr> guards;
     std::vector<std::vector<Expr>> preimages;
+    std::vector<const KernelBranch*> branches;
     for (const KernelBranch& b : s.branches) {
         for (std::size_t k = 0; k < b.form.guards.size(); ++k) {
-            const Expr guard = Prepare(scalars.Scalar(b.form.guards[k]));
+            // A branch of probability 0 (an item of weight 0) has no preimage: no u takes it.
+            const Expr taken =
+                b.choices.empty()
+                    ? b.form.guards[k]
+                    : symbolic::And(b.form.guards[k],
+                                    symbolic::Lt(s.point->context().Literal(0), b.probability));
+            const Expr guard = Prepare(scalars.Scalar(taken));
             if (guard->IsLiteral(symbolic::Rational(0))) {
                 continue; // a branch no point reaches (u outside the unit cube)
             }
+            branches.push_back(&b);
             guards.push_back(guard);
             emitter.CountUses(guards.back());
             preimages.emplace_back();
@@ -402,8 +519,22 @@ void EmitInvert(const StrategyKernel& s, Precision precision, std::string& out) 
     std::string body = "    int n = 0;\n";
     for (std::size_t k = 0; k < guards.size(); ++k) {
         const std::string guard = emitter.Emit(guards[k]);
-        const std::vector<std::string> u = EmitAll(emitter, preimages[k]);
-        body += "    if (" + guard + ") {\n        u[n++] = "
+        std::vector<std::string> u = EmitAll(emitter, preimages[k]);
+        // A table's dimensions: its inverse of the warped values.
+        std::string unwarp;
+        for (std::size_t i = 0; i < branches[k]->warps.size(); ++i) {
+            const KernelWarp& w = branches[k]->warps[i];
+            const std::string name = "unwarped" + std::to_string(i);
+            std::vector<std::string> warped;
+            for (int c = 0; c < w.count; ++c) {
+                warped.push_back(u[std::size_t(w.dimension + c)]);
+                u[std::size_t(w.dimension + c)] = Unpack(name, w.count, c);
+            }
+            unwarp += "        const "
+                      + (w.count == 1 ? std::string("Float") : "Vec" + std::to_string(w.count))
+                      + " " + name + " = " + CppName(w.table) + ".Invert(" + Pack(warped) + ");\n";
+        }
+        body += "    if (" + guard + ") {\n" + unwarp + "        u[n++] = "
                 + (u.size() == 1 ? u.front() : n.uniforms + "{" + Join(u) + "}") + ";\n    }\n";
     }
     out += InvertSignature(s, n) + " {\n" + emitter.Statements() + body + "    return n;\n}\n\n";
@@ -436,13 +567,23 @@ CppFiles EmitCpp(const ModuleKernels& module, Precision precision) {
     CppFiles files;
     std::string& h = files.header;
     h = Preamble(module, precision);
-    h +=
-        "#pragma once\n\n#include \"math/kernel.h\"\n\nnamespace " + module.cppNamespace + " {\n\n";
+    const bool usesTables = std::any_of(module.strategies.begin(), module.strategies.end(),
+                                        [](const StrategyKernel& s) { return !s.tables.empty(); });
+    h += "#pragma once\n\n#include \"math/kernel.h\"\n";
+    if (usesTables) {
+        h += "#include \"math/piecewise_constant.h\"\n";
+    }
+    h += "\nnamespace " + module.cppNamespace + " {\n\n";
     h += "using Float = " + f + ";\n";
     h += "using Vec2 = aether::kernel::Types<Float>::Vec2;\n";
     h += "using Vec4 = aether::kernel::Vec4<Float>;\n";
     h += "using Vec3 = aether::kernel::Types<Float>::Vec3;\n";
-    h += "using Mat3 = aether::kernel::Mat3<Float>;\n\n";
+    h += "using Mat3 = aether::kernel::Mat3<Float>;\n";
+    if (usesTables) {
+        h += "using Table1D = aether::kernel::PiecewiseConstant1D<Float>;\n";
+        h += "using Table2D = aether::kernel::PiecewiseConstant2D<Float>;\n";
+    }
+    h += "\n";
     for (const StrategyKernel& s : module.strategies) {
         EmitDeclarations(s, h);
     }
