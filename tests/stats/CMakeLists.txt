@@ -64,10 +64,12 @@ foreach(precision f32 f64)
     catch_discover_tests(stats-choice-${precision} TEST_PREFIX "stats ${precision}: ")
 endforeach()
 
-# The environment-map strategy, through a table of the runtime's, in both precisions.
+# The environment-map strategy and a strategy through a 1D table, through tables of the
+# runtime's, in both precisions.
 foreach(precision f32 f64)
     aeth_add_library(aether_stats_table_${precision}
         SOURCES ${PROJECT_SOURCE_DIR}/stdlib/sampling/environment.aeth
+            ${CMAKE_CURRENT_SOURCE_DIR}/tables.aeth
         PRECISION ${precision} NAMESPACE aeth::generated)
     target_link_libraries(aether_stats_table_${precision} PRIVATE aether_warnings)
     add_executable(stats-table-${precision} generated_table_test.cpp)

@@ -6,6 +6,8 @@
 #include "generated_adapters.h"
 #include "reference_pdfs.h"
 #include "require.h"
+#include "rng.h"
+#include "tables.h"
 
 #include <catch2/catch.hpp>
 
@@ -86,4 +88,58 @@ TEST_CASE("generated environment-map directions") {
     for (const CheckResult& r : RunDirectionChecks(s, o))
         AETHER_CHECK_PASSES(r);
     AETHER_CHECK_PASSES(CheckClosedForm(s, [total](Vec3d d) { return ClosedForm(d, total); }, o));
+}
+
+// x follows a 1D table of 10 cells (one of weight 0), y is uniform: the density is the
+// table's, w nu / sum(w), at x, exactly, on the unit square and 0 off it; each sample reports
+// it; the inverse gives u back (1e-5 in float, 1e-12 in double, away from cell edges where
+// the warp's slope changes); the histogram of 10^6 samples over the cells follows the weights.
+TEST_CASE("generated point through a 1D table") {
+    const std::vector<e::Float> weights{1, 2, 0, 4, 8, 1, 0.5, 3, 2, 1};
+    const e::Table1D table(weights);
+    const double total = 22.5;
+    const auto closed = [&](double x, double y) {
+        if (x < 0 || x > 1 || y < 0 || y > 1)
+            return 0.0;
+        const int i = std::min(int(x * 10), 9);
+        return double(weights[std::size_t(i)]) * 10 / total;
+    };
+    PCG32 rng(311);
+    std::vector<double> counts(10, 0);
+    const int n = 1'000'000;
+    const double tolerance = kDouble ? 1e-12 : 1e-5;
+    for (int k = 0; k < n; ++k) {
+        const Vec2d ud = rng.Next2D();
+        const e::Vec2 u{e::Float(ud.x), e::Float(ud.y)};
+        const auto s = e::SampleTableRow(u, table);
+        const double x = double(s.x.x), y = double(s.x.y);
+        REQUIRE(closed(x, y) > 0);
+        REQUIRE(double(s.pdf) == Approx(closed(x, y)).epsilon(1e-6));
+        REQUIRE(double(e::TableRowPDF(s.x, table)) == double(s.pdf));
+        counts[std::size_t(std::min(int(x * 10), 9))] += 1;
+        const double cell = x * 10 - std::floor(x * 10);
+        if (k % 100 == 0 && cell > 1e-3 && cell < 1 - 1e-3) {
+            e::Vec2 back[e::kTableRowMaxPreimages];
+            REQUIRE(e::InvertTableRow(s.x, table, back) == 1);
+            CHECK(std::abs(double(back[0].x) - ud.x) <= tolerance);
+            CHECK(std::abs(double(back[0].y) - ud.y) <= tolerance);
+        }
+    }
+    // Pearson over the 8 cells of positive weight (7 degrees of freedom); 24.32 is the 0.999
+    // quantile, so a correct sampler fails once in a thousand seeds; this seed is fixed.
+    double chi2 = 0;
+    for (int i = 0; i < 10; ++i) {
+        const double expected = n * double(weights[std::size_t(i)]) / total;
+        if (expected == 0) {
+            CHECK(counts[std::size_t(i)] == 0);
+        } else {
+            chi2 += (counts[std::size_t(i)] - expected) * (counts[std::size_t(i)] - expected)
+                    / expected;
+        }
+    }
+    CHECK(chi2 < 24.32);
+    // The density is 0 off the square and in the cells of weight 0.
+    CHECK(e::TableRowPDF(e::Vec2{e::Float(-0.01), e::Float(0.5)}, table) == 0);
+    CHECK(e::TableRowPDF(e::Vec2{e::Float(0.5), e::Float(1.01)}, table) == 0);
+    CHECK(e::TableRowPDF(e::Vec2{e::Float(0.25), e::Float(0.5)}, table) == 0);
 }

@@ -296,9 +296,13 @@ std::string EmitSampleLeaf(const StrategyKernel& s, const KernelBranch& b, const
     const std::vector<std::string> xs = EmitAll(emitter, x);
     std::string code;
     if (s.oneToOne) {
-        const std::string pdf = emitter.Emit(density);
+        std::string pdf = (pmf.empty() ? "" : pmf + " * ") + warpPdfs + emitter.Emit(density);
+        const std::string one = " * " + FloatLiteral(1, precision);
+        if (density->IsLiteral(symbolic::Rational(1)) && pdf.size() > one.size()) {
+            pdf.resize(pdf.size() - one.size()); // pmf0 * warp0Pdf, not pmf0 * warp0Pdf * 1.0f
+        }
         code = warps + emitter.Statements() + indent + "return {" + Construct(s.OutputShape(), xs)
-               + ", " + (pmf.empty() ? "" : pmf + " * ") + warpPdfs + pdf + "};\n";
+               + ", " + pdf + "};\n";
     } else {
         // Several preimages may reach x (the branches of a mixture overlap): the density at x
         // is their sum, which only the pdf knows.
@@ -433,9 +437,11 @@ void EmitPdfWithWarps(const StrategyKernel& s, Precision precision, std::string&
             lookups += (lookups.empty() ? "" : " * ") + CppName(table) + ".PDF("
                        + Pack(EmitAll(emitter, u)) + ")";
         }
-        const std::string weight = emitter.Emit(t.weight);
+        const std::string weight = t.weight->IsLiteral(symbolic::Rational(1))
+                                       ? std::string()
+                                       : " * " + emitter.Emit(t.weight);
         body += "    if (" + emitter.Emit(t.guard) + ") {\n        const Float warpDensity = "
-                + lookups + ";\n        if (warpDensity > 0) {\n            pdf += warpDensity * "
+                + lookups + ";\n        if (warpDensity > 0) {\n            pdf += warpDensity"
                 + weight + ";\n        }\n    }\n";
     }
     out += PdfSignature(s, n) + " {\n" + emitter.Statements() + body + "    return pdf;\n}\n\n";
@@ -576,8 +582,8 @@ CppFiles EmitCpp(const ModuleKernels& module, Precision precision) {
     h += "\nnamespace " + module.cppNamespace + " {\n\n";
     h += "using Float = " + f + ";\n";
     h += "using Vec2 = aether::kernel::Types<Float>::Vec2;\n";
-    h += "using Vec4 = aether::kernel::Vec4<Float>;\n";
     h += "using Vec3 = aether::kernel::Types<Float>::Vec3;\n";
+    h += "using Vec4 = aether::kernel::Vec4<Float>;\n";
     h += "using Mat3 = aether::kernel::Mat3<Float>;\n";
     if (usesTables) {
         h += "using Table1D = aether::kernel::PiecewiseConstant1D<Float>;\n";
