@@ -43,6 +43,17 @@ float UniformTrianglePDF(Vec3f, Vec3f p0, Vec3f p1, Vec3f p2) {
     return 2 / Length(Cross(p1 - p0, p2 - p0));
 }
 
+float UniformTrianglePDFChecked(Vec3f x, Vec3f p0, Vec3f p1, Vec3f p2) {
+    const Vec3f e1 = p1 - p0, e2 = p2 - p0, d = x - p0;
+    const Vec3f n = Cross(e1, e2);
+    const float n2 = Dot(n, n);
+    const float h = Dot(d, n);
+    const float b1 = Dot(Cross(d, e2), n), b2 = Dot(Cross(e1, d), n);
+    const bool inside =
+        h * h <= 1e-6f * n2 * (1 + Dot(x, x)) && b1 >= 0 && b2 >= 0 && b1 + b2 <= n2;
+    return inside ? 2 / std::sqrt(n2) : 0;
+}
+
 // D(h) cos(theta_h) for Beckmann: exp(-tan^2 / alpha^2) / (pi alpha^2 cos^3).
 float BeckmannNormalPDF(Vec3f h, float alpha) {
     const float cos2 = h.z * h.z;

@@ -17,6 +17,10 @@ float CosineHemispherePDF(rt::Vec3f x);
 
 DirectionSample SampleUniformTriangle(rt::Vec2f u, rt::Vec3f p0, rt::Vec3f p1, rt::Vec3f p2);
 float UniformTrianglePDF(rt::Vec3f x, rt::Vec3f p0, rt::Vec3f p1, rt::Vec3f p2);
+// The same density with the contract of generated PDFs, 0 off the triangle: x on the plane
+// (relative tolerance 1e-3, as generated float code) and inside the edges, by barycentrics from
+// cross products.
+float UniformTrianglePDFChecked(rt::Vec3f x, rt::Vec3f p0, rt::Vec3f p1, rt::Vec3f p2);
 
 DirectionSample SampleBeckmannNormal(rt::Vec2f u, float alpha);
 float BeckmannNormalPDF(rt::Vec3f h, float alpha);

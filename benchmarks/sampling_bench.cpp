@@ -74,6 +74,12 @@ void BM_UniformTriangle_HandWritten(benchmark::State& s) {
         return r.pdf + hand::UniformTrianglePDF(r.x, kP0, kP1, kP2);
     });
 }
+void BM_UniformTriangle_HandWrittenChecked(benchmark::State& s) {
+    Run(s, [](Vec2f u) {
+        const auto r = hand::SampleUniformTriangle(u, kP0, kP1, kP2);
+        return r.pdf + hand::UniformTrianglePDFChecked(r.x, kP0, kP1, kP2);
+    });
+}
 void BM_BeckmannNormal_Generated(benchmark::State& s) {
     Run(s, [](Vec2f u) {
         const auto r = gen::SampleBeckmannNormal(u, kAlpha);
@@ -137,6 +143,7 @@ BENCHMARK(BM_CosineHemisphere_Generated);
 BENCHMARK(BM_CosineHemisphere_HandWritten);
 BENCHMARK(BM_UniformTriangle_Generated);
 BENCHMARK(BM_UniformTriangle_HandWritten);
+BENCHMARK(BM_UniformTriangle_HandWrittenChecked);
 BENCHMARK(BM_BeckmannNormal_Generated);
 BENCHMARK(BM_BeckmannNormal_HandWritten);
 BENCHMARK(BM_GGXNormal_Generated);

@@ -5,11 +5,15 @@
 #include "symbolic/mutator.h"
 #include "symbolic/ops.h"
 #include "symbolic/printer.h"
+#include "symbolic/range.h"
 #include "symbolic/rational_function.h"
 #include "symbolic/simplify.h"
 #include "symbolic/substitute.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
 
 namespace aether::symbolic {
 namespace {
@@ -33,6 +37,25 @@ void CollectAtoms(Expr e, Expr u, std::vector<Expr>& atoms) {
     for (Expr x : e->operands()) {
         CollectAtoms(x, u, atoms);
     }
+}
+
+// The k for which `angle` stays within [offset + k pi, offset + (k + 1) pi] over the unit cube,
+// if it does: there sin (offset -pi/2) and cos (offset 0) are one-to-one, so one branch of
+// asin or acos is the only candidate, instead of copies a period apart that every guard
+// would then have to reject (theta = pi u of spherical angles).
+std::optional<int> HalfTurn(Expr angle, double offset) {
+    const Interval range = RangeAnalysis().Of(angle);
+    if (!std::isfinite(range.lo) || !std::isfinite(range.hi)) {
+        return std::nullopt;
+    }
+    constexpr double kSlack = 1e-12; // bounds of pi u are pi times exact bounds, rounded
+    const double a = (range.lo - offset) / std::numbers::pi;
+    const double b = (range.hi - offset) / std::numbers::pi;
+    const double k = std::floor(a + kSlack);
+    if (b > k + 1 + kSlack) {
+        return std::nullopt;
+    }
+    return int(k);
 }
 
 std::vector<Expr> Periodic(Expr angle, Expr period) {
@@ -168,12 +191,21 @@ private:
         case NodeKind::Log1p:
             return solveAll(lhs->operand(0), {Expm1(rhs)});
         case NodeKind::Sin: {
+            if (const auto k = HalfTurn(lhs->operand(0), -std::numbers::pi / 2)) {
+                const Expr turns = *k * ctx_.Pi();
+                return solveAll(lhs->operand(0),
+                                {*k % 2 == 0 ? turns + Asin(rhs) : turns - Asin(rhs)});
+            }
             std::vector<Expr> r = Periodic(Asin(rhs), 2 * ctx_.Pi());
             std::vector<Expr> mirrored = Periodic(ctx_.Pi() - Asin(rhs), 2 * ctx_.Pi());
             r.insert(r.end(), mirrored.begin(), mirrored.end());
             return solveAll(lhs->operand(0), r);
         }
         case NodeKind::Cos: {
+            if (const auto k = HalfTurn(lhs->operand(0), 0)) {
+                return solveAll(lhs->operand(0), {*k % 2 == 0 ? *k * ctx_.Pi() + Acos(rhs)
+                                                              : (*k + 1) * ctx_.Pi() - Acos(rhs)});
+            }
             std::vector<Expr> r = Periodic(Acos(rhs), 2 * ctx_.Pi());
             std::vector<Expr> mirrored = Periodic(-Acos(rhs), 2 * ctx_.Pi());
             r.insert(r.end(), mirrored.begin(), mirrored.end());

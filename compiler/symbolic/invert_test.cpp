@@ -117,6 +117,21 @@ TEST_CASE("single-unknown peeling through expm1 and log1p", "[symbolic][invert]"
                    ctx.Parameter("x", Shape::Vector(2)), {}, {}, {"single-unknown"});
 }
 
+TEST_CASE("an angle within half a turn has one arc candidate", "[symbolic][invert]") {
+    Context ctx;
+    // cos over [pi, 2 pi] and sin over [pi/2, 3 pi/2]: one branch of acos and asin each,
+    // mirrored into the angle's half turn; periodic copies would be candidates for the guard
+    // to reject.
+    const Expr point = ctx.Parameter("x", Shape::Vector(2));
+    const Expr output =
+        MakeVector({Cos(ctx.Pi() * (1 + ctx.Uniform(0))),
+                    Sin(ctx.Pi() * (ctx.Uniform(1) + ctx.Literal(Rational(1, 2))))});
+    CheckRoundTrip(output, point, {}, {}, {"single-unknown"});
+    Result<PdfForm> pdf = DerivePdf(output, point);
+    REQUIRE(pdf);
+    CHECK(pdf->inverse.preimages.size() == 1);
+}
+
 TEST_CASE("inverting the uniform sphere", "[symbolic][invert]") {
     Context ctx;
     Expr z = 1 - 2 * ctx.Uniform(0);
