@@ -15,6 +15,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -64,7 +65,17 @@ struct Explanation {
     std::vector<std::string> inversePatterns;
     std::vector<std::vector<std::string>> preimages; // u_j in x, per preimage
     std::string pdf;                                 // guarded: 0 outside the image
+    // Tables whose samples the map reads: "image warps u0, u1", in the branch's uniforms.
+    std::vector<std::string> tables;
 };
+
+std::string List(const std::vector<int>& v, const char* prefix) {
+    std::string s;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        s += (i ? ", " : "") + std::string(prefix) + std::to_string(v[i]);
+    }
+    return s;
+}
 
 // The derived expressions in one notation: `print` is symbolic::ToString or ToLatex, and
 // `times` how a product of two printed factors is written.
@@ -91,7 +102,16 @@ Explanation Explain(const frontend::StrategyItem& s, const lower::LoweredStrateg
                   "",
                   form.inverse.patterns,
                   {},
-                  ToString(form.pdf)};
+                  ToString(form.pdf),
+                  {}};
+    for (const lower::TableWarp& w : branch.warps) {
+        std::vector<int> engine;
+        for (int d = w.dimension; d < w.dimension + w.count; ++d) {
+            engine.push_back(int(std::find(branch.dimensions.begin(), branch.dimensions.end(), d)
+                                 - branch.dimensions.begin()));
+        }
+        e.tables.push_back(w.table + " warps " + List(engine, "u"));
+    }
     // The density in the point: where the engine could not rewrite the Jacobian factor in x
     // alone, the (first) preimage is substituted for the uniforms.
     symbolic::Expr factor = form.density.factor;
@@ -116,19 +136,15 @@ Explanation Explain(const frontend::StrategyItem& s, const lower::LoweredStrateg
     return e;
 }
 
-std::string List(const std::vector<int>& v, const char* prefix) {
-    std::string s;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        s += (i ? ", " : "") + std::string(prefix) + std::to_string(v[i]);
-    }
-    return s;
-}
-
 bool HasChoices(const std::vector<Explanation>& branches) {
     return branches.size() > 1 || !branches.front().items.empty();
 }
 
 void PrintText(const Explanation& e, std::ostream& out) {
+    for (const std::string& t : e.tables) {
+        out << "  table      " << t
+            << ": the density below times the table's at the preimage's warped uniforms\n";
+    }
     out << "  sample     " << e.sample << "\n";
     out << "  measure    " << e.measure << "\n";
     out << "  density    " << e.densityAtSample << "   (at the sample u)\n";
@@ -240,6 +256,12 @@ void PrintJsonFields(const Explanation& e, std::ostream& out) {
     }
     out << "]}, \"pdf\": ";
     WriteJsonString(e.pdf, out);
+    out << ", \"tables\": [";
+    for (std::size_t i = 0; i < e.tables.size(); ++i) {
+        out << (i ? ", " : "");
+        WriteJsonString(e.tables[i], out);
+    }
+    out << "]";
 }
 
 // With choices, "branches" holds each branch's items, probability, dimensions and derivation.
