@@ -47,6 +47,7 @@ endif()
 
 add_subdirectory(runtime)
 add_subdirectory(compiler)
+include(AetherInstall)
 add_subdirectory(examples)
 if(AETHER_BUILD_BENCHMARKS)
     add_subdirectory(benchmarks)

@@ -5,8 +5,18 @@
 #   <target>, whose users include "<module>.h". aethc writes a dependency file listing every
 #   module a source imports, so editing an imported .aeth file rebuilds its users (Ninja and
 #   Makefile generators). Each module's namespace is aeth::<module> unless NAMESPACE is given.
-#   Needs the `aethc` and `aether_kernel` targets (this project's build) to exist.
+#   Uses the targets `aethc` and `aether_kernel` of Aether's own build, or, in a project that
+#   found the installed package (find_package(Aether)), Aether::aethc and Aether::kernel.
 function(aeth_add_library target)
+    if(TARGET aethc AND TARGET aether_kernel)
+        set(compiler aethc)
+        set(kernel aether_kernel)
+    elseif(TARGET Aether::aethc AND TARGET Aether::kernel)
+        set(compiler Aether::aethc)
+        set(kernel Aether::kernel)
+    else()
+        message(FATAL_ERROR "aeth_add_library(${target}): no aethc; find_package(Aether) first")
+    endif()
     cmake_parse_arguments(ARG "" "PRECISION;NAMESPACE" "SOURCES;INCLUDE_DIRS" ${ARGN})
     if(NOT ARG_SOURCES)
         message(FATAL_ERROR "aeth_add_library(${target}): no SOURCES")
@@ -29,8 +39,9 @@ function(aeth_add_library target)
         get_filename_component(stem "${source}" NAME_WE)
         add_custom_command(
             OUTPUT "${out}/${stem}.h" "${out}/${stem}.cpp"
-            COMMAND aethc compile "${path}" -o "${out}" ${options} --depfile "${out}/${stem}.d"
-            DEPENDS "${path}" aethc
+            COMMAND ${compiler} compile "${path}" -o "${out}" ${options}
+                    --depfile "${out}/${stem}.d"
+            DEPENDS "${path}" ${compiler}
             DEPFILE "${out}/${stem}.d"
             COMMENT "aethc compile ${source}"
             VERBATIM)
@@ -38,6 +49,6 @@ function(aeth_add_library target)
     endforeach()
     add_library(${target} STATIC ${generated})
     target_include_directories(${target} PUBLIC "${out}")
-    target_link_libraries(${target} PUBLIC aether_kernel)
+    target_link_libraries(${target} PUBLIC ${kernel})
     target_compile_features(${target} PUBLIC cxx_std_20)
 endfunction()

@@ -35,6 +35,11 @@ add_test(NAME cmake.aeth_add_library
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake/aeth_add_library.sh ${CMAKE_COMMAND}
             $<TARGET_FILE:aethc> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/aeth_add_library)
 
+# An installed Aether serves a project of its own: find_package(Aether), aeth_add_library, run.
+add_test(NAME cmake.find_package
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake/find_package.sh ${CMAKE_COMMAND}
+            ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/find_package)
+
 # The generated C++ of the whole standard library compiles warning-free with g++ and clang.
 find_program(AETHER_TEST_GXX NAMES g++-12 g++ REQUIRED)
 find_program(AETHER_TEST_CLANGXX NAMES clang++-19 clang++ REQUIRED)

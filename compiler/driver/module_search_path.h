@@ -1,5 +1,6 @@
 // Where `import` looks for modules: the -I directories in order, then the directory that
-// holds the standard library's `stdlib/` folder.
+// holds the standard library's `stdlib/` folder (share/aether beside an installed aethc's bin/,
+// else the source tree it was built from).
 #pragma once
 
 #include <string>

@@ -1,0 +1,21 @@
+#!/bin/sh
+# `cmake --install` of the build, then examples/apps/estimate built against the installed
+# package alone (find_package(Aether) and aeth_add_library, the installed aethc and standard
+# library) and run: its estimate of pi must be within 1 %.
+# Usage: find_package.sh CMAKE BUILD_DIR SOURCE_DIR WORK_DIR
+set -eu
+cmake=$1 build=$2 source=$3 work=$4
+rm -rf "$work" && mkdir -p "$work"
+"$cmake" --install "$build" --prefix "$work/prefix" > "$work/install.log"
+test -x "$work/prefix/bin/aethc"
+test -f "$work/prefix/share/aether/stdlib/sampling/hemisphere.aeth"
+# The installed aethc looks for the standard library beside itself, not in the source tree.
+printf 'import stdlib.nothing;\n' > "$work/missing.aeth"
+if "$work/prefix/bin/aethc" check "$work/missing.aeth" 2> "$work/missing.log"; then
+    exit 1
+fi
+grep -q "in: $work/prefix/share/aether)" "$work/missing.log"
+"$cmake" -S "$source/examples/apps/estimate" -B "$work/estimate" -G Ninja \
+    -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/configure.log"
+"$cmake" --build "$work/estimate" > "$work/build.log"
+"$work/estimate/estimate"
