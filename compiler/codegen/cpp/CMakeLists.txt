@@ -3,6 +3,10 @@ aether_add_library(aether_codegen_cpp
     SOURCES
         scalarize.cpp
         expression_emitter.cpp
+        spelling.cpp
+        sample_emitter.cpp
+        pdf_emitter.cpp
+        invert_emitter.cpp
         cpp_emitter.cpp
     DEPENDS aether_symbolic)
 

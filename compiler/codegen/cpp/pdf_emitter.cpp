@@ -1,0 +1,90 @@
+// NAMEPDF: the sum over the branches of their choices' probability times their guarded
+// densities (and the tables' densities at the warped preimages).
+#include "codegen/cpp/spelling.h"
+#include "symbolic/ops.h"
+
+#include <utility>
+
+namespace aether::codegen::cpp::detail {
+
+using symbolic::Expr;
+
+namespace {
+
+// With tables, term by term: each preimage that passes its guard adds its density times the
+
+// tables' densities at its warped uniforms (a lookup the expressions cannot hold).
+
+void EmitPdfWithWarps(const StrategyKernel& s, Precision precision, std::string& out) {
+    const Names n = NamesOf(s);
+    ExpressionEmitter emitter(precision);
+    BindLeaves(emitter, s, nullptr, /*withPoint=*/true);
+    Scalarizer scalars;
+    struct Term {
+        Expr guard, weight;
+        std::vector<std::pair<std::string, std::vector<Expr>>> lookups; // table, warped u
+    };
+    std::vector<Term> terms;
+    for (const KernelBranch& b : s.branches) {
+        for (std::size_t k = 0; k < b.form.guards.size(); ++k) {
+            Term t{Prepare(scalars.Scalar(b.form.guards[k])),
+                   Prepare(scalars.Scalar(symbolic::Mul(b.probability, b.form.densities[k]))),
+                   {}};
+            if (t.guard->IsLiteral(symbolic::Rational(0))) {
+                continue;
+            }
+            emitter.CountUses(t.guard);
+            emitter.CountUses(t.weight);
+            for (const KernelWarp& w : b.warps) {
+                std::vector<Expr> u;
+                for (int c = 0; c < w.count; ++c) {
+                    u.push_back(Prepare(scalars.Scalar(b.form.inverse.preimages[k].u[std::size_t(
+                        EngineIndex(b, w.dimension + c))])));
+                    emitter.CountUses(u.back());
+                }
+                t.lookups.emplace_back(w.table, std::move(u));
+            }
+            terms.push_back(std::move(t));
+        }
+    }
+    // A table's density of 0 makes the term 0 even where the map's density is unbounded (the
+    // poles of a latitude-longitude map), where the product would be 0 * inf.
+    std::string body = "    Float pdf = 0;\n";
+    for (const Term& t : terms) {
+        std::string lookups;
+        for (const auto& [table, u] : t.lookups) {
+            lookups += (lookups.empty() ? "" : " * ") + CppName(table) + ".PDF("
+                       + Pack(EmitAll(emitter, u)) + ")";
+        }
+        const std::string weight = t.weight->IsLiteral(symbolic::Rational(1))
+                                       ? std::string()
+                                       : " * " + emitter.Emit(t.weight);
+        body += "    if (" + emitter.Emit(t.guard) + ") {\n        const Float warpDensity = "
+                + lookups + ";\n        if (warpDensity > 0) {\n            pdf += warpDensity"
+                + weight + ";\n        }\n    }\n";
+    }
+    out += PdfSignature(s, n) + " {\n" + emitter.Statements() + body + "    return pdf;\n}\n\n";
+}
+
+} // namespace
+
+void EmitPdf(const StrategyKernel& s, Precision precision, std::string& out) {
+    if (HasWarps(s)) {
+        EmitPdfWithWarps(s, precision, out);
+        return;
+    }
+    const Names n = NamesOf(s);
+    ExpressionEmitter emitter(precision);
+    BindLeaves(emitter, s, nullptr, /*withPoint=*/true);
+    Scalarizer scalars;
+    std::vector<Expr> terms;
+    for (const KernelBranch& b : s.branches) {
+        terms.push_back(symbolic::Mul(b.probability, b.form.pdf));
+    }
+    const Expr pdf = Prepare(scalars.Scalar(symbolic::Add(terms)));
+    emitter.CountUses(pdf);
+    const std::string value = emitter.Emit(pdf);
+    out += PdfSignature(s, n) + " {\n" + emitter.Statements() + "    return " + value + ";\n}\n\n";
+}
+
+} // namespace aether::codegen::cpp::detail

@@ -1,0 +1,67 @@
+// What the emitters of Sample, PDF and Invert share: how a strategy's names, types,
+// parameters, uniforms and packed values are spelled in the generated C++.
+#pragma once
+
+#include "codegen/cpp/cpp_emitter.h"
+#include "codegen/cpp/expression_emitter.h"
+#include "codegen/cpp/scalarize.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace aether::codegen::cpp::detail {
+
+inline constexpr const char* kComponents[] = {"x", "y", "z", "w"};
+
+// A parameter's name in C++: as in the source unless it is a C++ keyword or a name the
+// generated code uses itself, then with '_' appended.
+std::string CppName(const std::string& name);
+// The C++ type of a value of `shape`, by the aliases the header declares.
+std::string TypeOf(symbolic::Shape shape);
+// Up to four uniforms as a vector; more (a strategy with several choices) as an array.
+std::string UniformType(int count);
+// Parameters as C++ arguments: ", Float alpha, Vec3 wo".
+std::string Arguments(const StrategyKernel& s);
+// The spelling of the strategy's uniform dimension d.
+std::string UniformText(const StrategyKernel& s, int d);
+// Binds the parameters, the query point if asked, and the engine's uniforms of `branch` (none
+// when it is null) to their spelling in the strategy's dimensions.
+void BindLeaves(ExpressionEmitter& emitter, const StrategyKernel& s, const KernelBranch* branch,
+                bool withPoint);
+// The engine's index of the strategy's dimension d in branch b.
+int EngineIndex(const KernelBranch& b, int d);
+// A value of `count` scalars: "a" or "Vec2{a, b}".
+std::string Pack(const std::vector<std::string>& parts);
+// The components of a packed value named `name`: "name" or "name.x", "name.y".
+std::string Unpack(const std::string& name, int count, int i);
+std::string Join(const std::vector<std::string>& parts);
+// A value of `shape` from its scalar components: "Vec3{a, b, c}" or "a".
+std::string Construct(symbolic::Shape shape, const std::vector<std::string>& parts);
+// A scalarized root, simplified (components of literal vectors fold away) and then rewritten
+// for accuracy again, since simplifying may have undone some of those rewrites.
+symbolic::Expr Prepare(symbolic::Expr scalar);
+// The prepared scalar components of e (e itself when it is a scalar).
+std::vector<symbolic::Expr> Components(Scalarizer& scalars, symbolic::Expr e);
+std::vector<std::string> EmitAll(ExpressionEmitter& emitter,
+                                 const std::vector<symbolic::Expr>& parts);
+
+// The generated names of one strategy NAME and its C++ types.
+struct Names {
+    std::string camel, sample, sampleFn, pdfFn, invertFn, maxPreimages, out, uniforms, args;
+};
+Names NamesOf(const StrategyKernel& s);
+std::string SampleSignature(const Names& n);
+std::string PdfSignature(const StrategyKernel& s, const Names& n);
+std::string InvertSignature(const StrategyKernel& s, const Names& n);
+
+std::size_t PreimageCount(const StrategyKernel& s); // over all branches
+bool HasChoices(const StrategyKernel& s);
+bool HasWarps(const StrategyKernel& s);
+
+// The definitions of SampleNAME, NAMEPDF and InvertNAME, appended to `out`.
+void EmitSample(const StrategyKernel& s, Precision precision, std::string& out);
+void EmitPdf(const StrategyKernel& s, Precision precision, std::string& out);
+void EmitInvert(const StrategyKernel& s, Precision precision, std::string& out);
+
+} // namespace aether::codegen::cpp::detail
