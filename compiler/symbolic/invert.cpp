@@ -52,13 +52,14 @@ Result<Inverse> Invert(Expr output, Expr point) {
     const int n = 64 - std::countl_zero(mask);
     Context& ctx = output->context();
     Inverse inverse;
-    std::vector<InversionState> work{InversionState{{{output, point}}, {}}};
+    std::vector<InversionState> work{InversionState{{{output, point}}, {}, false, {}}};
     std::size_t created = 1;
     while (!work.empty()) {
         InversionState s = Settle(std::move(work.back()), ctx);
         work.pop_back();
         if (s.equations.empty()) {
             Preimage p;
+            p.conditions = s.conditions;
             for (int j = 0; j < n; ++j) {
                 auto it = s.solved.find(j);
                 if (it != s.solved.end()) {

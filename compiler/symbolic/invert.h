@@ -16,6 +16,10 @@ namespace aether::symbolic {
 
 struct Preimage {
     std::vector<Expr> u; // u[j] as an expression in the point
+    // Conditions in the point besides the round trip, which the forward guard also checks:
+    // h = -normalize(x + wo) reflects wo to the same x as h = normalize(x + wo), and only the
+    // sign of h_z tells which of the two the sampled normal can be.
+    std::vector<Expr> conditions = {};
 };
 
 struct Inverse {

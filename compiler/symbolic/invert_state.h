@@ -27,6 +27,9 @@ struct InversionState {
     // between non-constant expressions of the uniforms holds, as at the centre of the concentric
     // disk): it carries no probability, so if it cannot be solved it is dropped, not an error.
     bool negligible = false;
+    // Conditions in the point that the preimage must meet besides mapping back (pdf.h): the
+    // signs of a unit vector solved for, where the map's vector has a sign over the unit cube.
+    std::vector<Expr> conditions;
 };
 
 // A pattern either does not apply (nullopt), or replaces the state by its successors (one per

@@ -6,6 +6,7 @@
 #include "symbolic/invert_state.h"
 #include "symbolic/jacobian.h"
 #include "symbolic/ops.h"
+#include "symbolic/range.h"
 #include "symbolic/simplify.h"
 #include "symbolic/substitute.h"
 
@@ -162,13 +163,35 @@ PatternResult ScaledUnitVector(const InversionState& s) {
                          ? Simplify(Mul(std::vector<Expr>(scaled->operands().begin(),
                                                           scaled->operands().end() - 1)))
                          : eq.lhs->context().Literal(1);
+        // Where a component of h has a sign over the unit cube (a normal about +z), the
+        // candidate direction must have it too: the two candidates differ exactly in sign, and
+        // for a reflection (s = 2 wo.h) both map back to x, within a float tolerance near the
+        // pole, whatever h the sampler can produce.
+        RangeAnalysis ranges;
+        std::vector<std::pair<int, int>> signs; // (component, +1 non-negative or -1)
+        if (h->shape().IsVector()) {
+            for (int k = 0; k < h->shape().rows; ++k) {
+                const Interval bounds = ranges.Of(Simplify(Index(h, k)));
+                if (bounds.IsNonNegative()) {
+                    signs.emplace_back(k, 1);
+                } else if (bounds.IsNonPositive()) {
+                    signs.emplace_back(k, -1);
+                }
+            }
+        }
         States next;
         for (int sign : {1, -1}) {
-            std::vector<Equation> parts{{h, sign > 0 ? direction : -direction}};
+            Expr candidate = sign > 0 ? direction : -direction;
+            std::vector<Equation> parts{{h, candidate}};
             if (!IsConstant(scale)) {
                 parts.push_back({scale, sign > 0 ? distance : -distance});
             }
             next.push_back(Replace(s, i, parts));
+            Expr zero = ctx.Literal(0);
+            for (const auto& [k, positive] : signs) {
+                Expr c = Index(candidate, k);
+                next.back().conditions.push_back(positive > 0 ? Le(zero, c) : Le(c, zero));
+            }
         }
         return Result<States>(std::move(next));
     }

@@ -6,6 +6,12 @@
 #include "symbolic/simplify.h"
 #include "symbolic/substitute.h"
 
+#include <algorithm>
+#include <functional>
+#include <span>
+#include <unordered_map>
+#include <unordered_set>
+
 namespace aether::symbolic {
 namespace {
 
@@ -21,6 +27,154 @@ Expr SquaredNorm(Expr v) {
     return v->shape().IsScalar() ? v * v : Dot(v, v);
 }
 
+bool Mentions(Expr e, Expr leaf, std::unordered_map<const Node*, bool>& memo) {
+    if (e == leaf) {
+        return true;
+    }
+    if (auto it = memo.find(e.get()); it != memo.end()) {
+        return it->second;
+    }
+    bool found = false;
+    for (Expr o : e->operands()) {
+        found = found || Mentions(o, leaf, memo);
+    }
+    memo.emplace(e.get(), found);
+    return found;
+}
+
+// The factors of denominators of e that may vanish: the bases of negative powers (and the
+// arguments of logarithms) outside selects (a select's sides are guarded by its condition), split
+// into their factors, with abs and positive powers peeled off, that depend on what `varies` says
+// and that the range analysis does not prove non-zero. exp never vanishes in the reals and a
+// negative power is 0 only where its own base is, so neither is kept.
+class VanishingDenominators {
+public:
+    explicit VanishingDenominators(std::function<bool(Expr)> varies) : varies_(std::move(varies)) {}
+
+    std::vector<Expr> Of(Expr e) {
+        Visit(e);
+        return found_;
+    }
+
+private:
+    void Visit(Expr e) {
+        if (!visited_.insert(e.get()).second) {
+            return;
+        }
+        if (e->Is(NodeKind::Select)) {
+            return;
+        }
+        if (e->Is(NodeKind::Pow) && e->operand(1)->IsLiteral()
+            && e->operand(1)->value() < Rational(0)) {
+            Factor(e->operand(0));
+        }
+        // log 0 = -inf makes a form undefined as a vanishing denominator does.
+        if (e->Is(NodeKind::Log)) {
+            Factor(e->operand(0));
+        } else if (e->Is(NodeKind::Log1p)) {
+            Factor(Simplify(1 + e->operand(0)));
+        }
+        for (Expr o : e->operands()) {
+            Visit(o);
+        }
+    }
+
+    void Factor(Expr b) {
+        if (b->Is(NodeKind::Mul)) {
+            for (Expr f : b->operands()) {
+                Factor(f);
+            }
+            return;
+        }
+        if (b->Is(NodeKind::Abs)) {
+            Factor(b->operand(0));
+            return;
+        }
+        if (b->Is(NodeKind::Pow) && b->operand(1)->IsLiteral()) {
+            if (Rational(0) < b->operand(1)->value()) {
+                Factor(b->operand(0));
+            }
+            return;
+        }
+        if (b->Is(NodeKind::Exp) || b->IsLiteral() || b->Is(NodeKind::Constant) || !varies_(b)
+            || ranges_.IsPositive(b) || ranges_.IsNegative(b)) {
+            return;
+        }
+        if (std::find(found_.begin(), found_.end(), b) == found_.end()) {
+            found_.push_back(b);
+        }
+    }
+
+    std::function<bool(Expr)> varies_;
+    RangeAnalysis ranges_;
+    std::unordered_set<const Node*> visited_;
+    std::vector<Expr> found_;
+};
+
+// Finite wherever its leaves are: no negative power, logarithm or tangent inside.
+bool FiniteForm(Expr e) {
+    if ((e->Is(NodeKind::Pow) && e->operand(1)->IsLiteral() && e->operand(1)->value() < Rational(0))
+        || e->Is(NodeKind::Log) || e->Is(NodeKind::Log1p) || e->Is(NodeKind::Tan)) {
+        return false;
+    }
+    return std::all_of(e->operands().begin(), e->operands().end(), FiniteForm);
+}
+
+// c / X^k with X finite: where X vanishes the density is a plain pole (1 / sin(theta) at the
+// poles of the (phi, theta) sphere), whose value there, inf, is its limit; nothing to guard.
+bool PlainPole(Expr value, const std::function<bool(Expr)>& varies) {
+    std::vector<Expr> factors;
+    for (Expr f : value->Is(NodeKind::Mul) ? value->operands() : std::span<const Expr>(&value, 1)) {
+        if (varies(f)) {
+            factors.push_back(f);
+        }
+    }
+    return factors.size() == 1 && factors[0]->Is(NodeKind::Pow)
+           && factors[0]->operand(1)->IsLiteral() && factors[0]->operand(1)->value() < Rational(0)
+           && FiniteForm(factors[0]->operand(0));
+}
+
+// A density's form is undefined where one of its denominators (or a logarithm's argument)
+// vanishes: on a face of the unit cube that the map reaches only as a limit (Beckmann's
+// log(1 - u0) and GGX's 1 / (1 - u0) at u0 = 1, which float rounding produces), or at the
+// points that face maps to (the horizon z = 0 for a microfacet normal, x = -o for its
+// reflection), where the form is 0 * inf. Those points have measure zero, so the density there
+// is taken as 0, which is also the limit of the microfacet densities; elsewhere the value is
+// unchanged.
+Expr WhereDefined(Expr value, std::function<bool(Expr)> varies) {
+    Context& ctx = value->context();
+    Expr defined = ctx.Bool(true);
+    if (PlainPole(value, varies)) {
+        return defined;
+    }
+    for (Expr b : VanishingDenominators(std::move(varies)).Of(value)) {
+        defined = And(defined, Ne(b, ctx.Literal(0)));
+    }
+    return Simplify(defined);
+}
+
+// A direction x lies on the unit sphere wherever a density in it is evaluated (its guard has
+// passed), so tan^2 = 1 / z^2 - 1 = (1 - z^2) / z^2 is also (x^2 + y^2) / z^2. Near the pole
+// 1 - z^2 cancels (1 - z of a float z near 1 has a relative error of ulp / (1 - z): 1e-3 for
+// an alpha = 0.01 lobe) where the small components are exact to an ulp; towards the horizon
+// 1 - z^2 is the accurate one (x^2 + y^2 rounds near 1, which exp(-tan^2 / alpha^2) amplifies).
+// Each is taken on its side of z^2 = 1/2.
+Replacements OnUnitSphere(Expr point) {
+    Context& ctx = point->context();
+    Replacements r;
+    for (int i = 0; i < 3; ++i) {
+        Expr xi = Index(point, i);
+        Expr a = Index(point, (i + 1) % 3);
+        Expr b = Index(point, (i + 2) % 3);
+        Expr square = Pow(xi, ctx.Literal(2));
+        Expr inverse = Pow(xi, ctx.Literal(-2));
+        Expr sine = Select(Lt(ctx.Literal(1, 2), square), a * a + b * b, 1 - square);
+        r.emplace(Simplify(inverse - 1), Simplify(sine * inverse));
+        r.emplace(Simplify(1 - inverse), Simplify(-sine * inverse));
+    }
+    return r;
+}
+
 } // namespace
 
 Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage,
@@ -29,8 +183,11 @@ Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage,
     Expr zero = ctx.Literal(0);
     Expr one = ctx.Literal(1);
     Expr guard = ctx.Bool(true);
+    // The upper bound is written 0 < 1 - u (the same test for a double u): 1 - u then
+    // simplifies with the preimage, 1 - (1 - e^Y) to e^Y, where u < 1 would fail as soon as
+    // u rounds to 1 (Beckmann's tails, e^Y < 2^-53, are then counted as 0).
     for (Expr u : preimage.u) {
-        guard = And(guard, And(Le(zero, u), sole ? Le(u, one) : Lt(u, one)));
+        guard = And(guard, And(Le(zero, u), sole ? Le(zero, one - u) : Lt(zero, one - u)));
     }
     // Sign conditions from the image's bounds: near a sign boundary (z -> 0 on a hemisphere)
     // a mirrored point passes any relative tolerance, so the sign is checked exactly.
@@ -45,6 +202,9 @@ Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage,
         } else if (bounds.IsNonPositive()) {
             guard = And(guard, Le(x, zero));
         }
+    }
+    for (Expr c : preimage.conditions) {
+        guard = And(guard, c);
     }
     Expr residual = Substitute(output, Binding(ctx, preimage)) - point;
     return Simplify(And(guard, Le(SquaredNorm(residual),
@@ -69,17 +229,29 @@ PdfForm AssemblePdf(Expr output, Expr point, const Density& density, const Inver
     PdfForm form{Expr(), density, inverse, {}, {}};
     std::vector<Expr> terms;
     const bool sole = inverse.preimages.size() == 1;
+    std::unordered_map<const Node*, bool> mentionsPoint;
+    const auto inPoint = [&](Expr e) { return Mentions(e, point, mentionsPoint); };
+    const bool direction = density.measure == Measure::SolidAngle && point->shape().IsVector()
+                           && point->shape().rows == 3;
+    const Replacements onSphere = direction ? OnUnitSphere(point) : Replacements();
     for (const Preimage& p : inverse.preimages) {
         Expr value = Simplify(Substitute(density.factor, Binding(ctx, p)) * density.pointFactor);
+        if (direction) {
+            value = Simplify(Substitute(value, onSphere));
+        }
         form.guards.push_back(ForwardGuard(output, point, p, tolerance, sole));
-        terms.push_back(Select(form.guards.back(), value, ctx.Literal(0)));
+        terms.push_back(
+            Select(And(form.guards.back(), WhereDefined(value, inPoint)), value, ctx.Literal(0)));
         form.densities.push_back(RewriteForAccuracy(value));
     }
     form.pdf = RewriteForAccuracy(terms.empty() ? ctx.Literal(0) : Simplify(Add(terms)));
-    form.density.atSample = RewriteForAccuracy(density.atSample);
+    const Expr atSample = density.atSample;
+    const Expr defined = WhereDefined(atSample, [](Expr e) { return e->uniformMask() != 0; });
+    form.density.atSample = RewriteForAccuracy(
+        defined->IsLiteral() ? atSample : Simplify(Select(defined, atSample, ctx.Literal(0))));
     for (Preimage& p : form.inverse.preimages) {
         for (Expr& u : p.u) {
-            u = RewriteForAccuracy(u);
+            u = RewriteForAccuracy(direction ? Simplify(Substitute(u, onSphere)) : u);
         }
     }
     return form;

@@ -47,7 +47,8 @@ Interval Power(Interval base, const Rational& p) {
             }
             return {0, std::max(std::pow(base.lo, e), std::pow(base.hi, e))};
         }
-        if (base.lo > 0) {
+        // A non-negative base: 0^-k is +inf, the bound of 1 / (1 - u0).
+        if (base.lo >= 0) {
             return {std::pow(base.hi, e), std::pow(base.lo, e)};
         }
         if (base.hi < 0 && even) {
@@ -139,11 +140,12 @@ Interval RangeAnalysis::Compute(Expr e) {
     case NodeKind::Exp:
         return Monotone(op(0), [](double x) { return std::exp(x); });
     case NodeKind::Log:
-        return op(0).lo > 0 ? Monotone(op(0), [](double x) { return std::log(x); }) : kAll;
+        // log 0 = -inf bounds the logarithm of a non-negative argument (log(1 - u0)).
+        return op(0).lo >= 0 ? Monotone(op(0), [](double x) { return std::log(x); }) : kAll;
     case NodeKind::Expm1:
         return Monotone(op(0), [](double x) { return std::expm1(x); });
     case NodeKind::Log1p:
-        return op(0).lo > -1 ? Monotone(op(0), [](double x) { return std::log1p(x); }) : kAll;
+        return op(0).lo >= -1 ? Monotone(op(0), [](double x) { return std::log1p(x); }) : kAll;
     case NodeKind::Sin:
     case NodeKind::Cos:
         return {-1, 1};

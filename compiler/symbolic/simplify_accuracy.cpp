@@ -3,13 +3,21 @@
 // near the pole). They trade an operation or two for bits, so they are not simplifications;
 // RewriteForAccuracy applies them once the simplifier is done.
 #include "symbolic/ops.h"
+#include "symbolic/range.h"
 #include "symbolic/rule.h"
+
+#include <cmath>
 
 namespace aether::symbolic {
 namespace {
 
 bool NotLiteral(const RuleInput& in) {
     return !in[kX]->IsLiteral();
+}
+
+bool NonNegativeUnbounded(const RuleInput& in) {
+    const Interval r = in.ranges.Of(in[kX]);
+    return r.lo >= 0 && std::isinf(r.hi);
 }
 
 } // namespace
@@ -23,7 +31,14 @@ const RuleTable& AddAccuracyRules() {
         Rewrite("exp-minus-one", Exp(p.x) + p.Lit(-1), Expm1(p.x), Rounding),
         Rewrite("one-minus-exp", p.Lit(1) + p.Lit(-1) * Exp(p.x), p.Lit(-1) * Expm1(p.x), Rounding),
         // 1 - 1/(1 + x) = x/(1 + x): the left side cancels as x -> 0 (GGX's u = 1 - cos^2
-        // form); the right side has one rounding per operation and no cancellation.
+        // form); the right side has one rounding per operation and no cancellation. For an x
+        // in [0, inf] (tan^2 of a sampled direction, infinite at the horizon for u0 = 1) it is
+        // written 1/(1 + 1/x), which is also accurate and stays finite there (x/(1 + x) is
+        // inf/inf); elsewhere x/(1 + x) avoids dividing by x = 0.
+        Rewrite("one-minus-reciprocal-unbounded",
+                p.Lit(1) + p.Lit(-1) * Pow(p.Lit(1) + p.x, p.Lit(-1)),
+                Pow(p.Lit(1) + Pow(p.x, p.Lit(-1)), p.Lit(-1)), Rounding)
+            .When(NonNegativeUnbounded),
         Rewrite("one-minus-reciprocal", p.Lit(1) + p.Lit(-1) * Pow(p.Lit(1) + p.x, p.Lit(-1)),
                 p.x * Pow(p.Lit(1) + p.x, p.Lit(-1)), Rounding),
         // 1 - x^2 = (1 - x)(1 + x): for x in [1/2, 2], 1 - x is exact (Sterbenz), so the

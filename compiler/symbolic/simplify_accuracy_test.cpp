@@ -36,6 +36,7 @@ const std::vector<Example> kExamples = {
     {"exp-minus-one", [](Context&, Expr a) { return Exp(a) - 1; }, "expm1(a)", 1e-5},
     {"one-minus-exp", [](Context&, Expr a) { return 1 - Exp(a); }, "-expm1(a)", 1e-5},
     {"one-minus-reciprocal", [](Context&, Expr a) { return 1 - Pow(1 + a, Rational(-1)); }, "a / (1 + a)", 1e-5},
+    {"one-minus-reciprocal-unbounded", [](Context&, Expr a) { return 1 - Pow(1 + Exp(a), Rational(-1)); }, "1 / (1 + 1 / exp(a))", -11.5},
     {"difference-of-squares", [](Context& c, Expr a) { return 1 - Pow(a, L(c, 2)); }, "(1 - a) * (1 + a)", 1 - 1e-4},
     {"one-minus-inverse-square", [](Context& c, Expr a) { return 1 - Pow(a, L(c, -2)); }, "-(1 - a) * (1 + a) / a^2", 1 - 1e-5},
     {"inverse-square-minus-one", [](Context& c, Expr a) { return Pow(a, L(c, -2)) - 1; }, "(1 - a) * (1 + a) / a^2", 1 - 1e-5},

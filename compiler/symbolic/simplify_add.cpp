@@ -19,6 +19,24 @@ Expr AddComponents(const RuleInput& in) {
     return MakeVector(std::move(parts));
 }
 
+// y + x y -> (1 + x) y for a y that is one factor (not a literal, sum or product: those are
+// collected or distributed by the other rules) and a cofactor x = c u_j, a uniform with an
+// optional literal: A - u A is where a preimage is substituted for u. Wider cofactors would
+// factor the sums that identity proofs cancel term by term (the refraction's unit length).
+// The cofactor is x because the first wildcard of a nested product absorbs its leftover
+// factors (pattern.cpp): x stands for all of -1 * u0 in y - u0 y.
+bool FactorsOut(const RuleInput& in) {
+    Expr y = in[kY];
+    if (!y->shape().IsScalar() || y->IsLiteral() || y->Is(NodeKind::Add) || y->Is(NodeKind::Mul)) {
+        return false;
+    }
+    Expr x = in[kX];
+    if (x->Is(NodeKind::Mul) && x->arity() == 2 && x->operand(0)->IsLiteral()) {
+        x = x->operand(1);
+    }
+    return x->Is(NodeKind::Uniform);
+}
+
 bool BothVectors(const RuleInput& in) {
     return in[kX]->Is(NodeKind::MakeVector) && in[kY]->Is(NodeKind::MakeVector);
 }
@@ -49,6 +67,13 @@ const RuleTable& AddRules() {
         // Collecting like terms: (c + 1)x rounds once where x + cx rounds twice.
         Rewrite("add-like-term", p.x + p.c0 * p.x, (p.c0 + 1) * p.x, Rounding),
         Rewrite("add-like-terms", p.c0 * p.x + p.c1 * p.x, (p.c0 + p.c1) * p.x, Rounding),
+        // Factoring A - u A into (1 - u) A keeps 1 - u whole, so a preimage substituted for u
+        // meets the 1 in one sum (1 - (1 - e^Y) = e^Y) instead of A and A e^Y - A cancelling
+        // where e^Y is small (the Beckmann tails).
+        Rewrite("add-factor", p.y + p.x * p.y, (1 + p.x) * p.y, Rounding).When(FactorsOut),
+        // 1 + expm1(x) is exp(x) in the reals; exp(x) rounds once where the sum loses the low
+        // bits of expm1(x) for x << 0.
+        Rewrite("add-one-plus-expm1", 1 + Expm1(p.x), Exp(p.x), Rounding),
         // sin^2 + cos^2 = 1 holds in the reals; in doubles the left side is within 2 ulp of 1.
         Rewrite("add-pythagoras", Pow(Sin(p.x), p.Lit(2)) + Pow(Cos(p.x), p.Lit(2)), p.Lit(1),
                 Rounding),

@@ -50,6 +50,8 @@ const std::vector<Example> kExamples = {
     {"add-self", [](Names& n) { return n.u0 + n.u0; }, "2 * u0"},
     {"add-like-term", [](Names& n) { return n.u0 + 3 * n.u0; }, "4 * u0"},
     {"add-like-terms", [](Names& n) { return 2 * n.u0 * n.u1 + 3 * n.u1 * n.u0; }, "5 * u0 * u1"},
+    {"add-factor", [](Names& n) { return Sqrt(n.a) - n.u0 * Sqrt(n.a); }, "sqrt(a) * (1 - u0)"},
+    {"add-one-plus-expm1", [](Names& n) { return 1 + Expm1(n.u0); }, "exp(u0)"},
     {"add-polar-residual", [](Names& n) { return Pow(n.u0 * Cos(Atan2(n.b, n.a)) - n.a, n.L(2)) + Pow(n.u0 * Sin(Atan2(n.b, n.a)) - n.b, n.L(2)); }, "(u0 - sqrt(a^2 + b^2))^2"},
     {"add-pythagoras", [](Names& n) { return Pow(Sin(n.u0), n.L(2)) + Pow(Cos(n.u0), n.L(2)); }, "1"},
     {"add-pythagoras-scaled", [](Names& n) { return n.a * Pow(Sin(n.u0), n.L(2)) + n.a * Pow(Cos(n.u0), n.L(2)); }, "a"},

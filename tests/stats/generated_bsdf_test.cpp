@@ -10,9 +10,7 @@
 // continued below the horizon (ReflectionOnSphere).
 //
 // Cases tagged [!mayfail] fail checks through defects of the generated code, written down at
-// each case; they run with kFailingCellCap. Common to every microfacet case: sample(u) at
-// u.x = 1 (which float rounding produces) returns a NaN pdf (the normal lands on the horizon:
-// Beckmann 1 / (0 * exp(inf)), GGX 0 / 0), where the hand-written strategies return 0.
+// each case; they run with kFailingCellCap.
 #include "blinn_phong.h"
 #include "generated_common.h"
 #include "microfacet.h"
@@ -105,18 +103,20 @@ DirectionStrategy Refraction(Distribution d, double alpha, Vec3d wo, double eta)
 
 void RequireNormals(Distribution d, uint64_t seed) {
     for (const double alpha : {0.01, 0.1, 0.5, 1.0})
-        RequireAll(Normals(d, alpha), FailingOptions(seed, Upper),
+        RequireAll(Normals(d, alpha), Options(seed, Upper),
                    [=](Vec3d h) { return NormalPdf(d, h, alpha); });
     for (const double alpha : {1e-4, 1.0})
         AETHER_CHECK_PASSES(CheckFinite(Normals(d, alpha), Options(seed)));
 }
 
-void RequireReflection(Distribution d, double cosThetaO, uint64_t seed) {
+void RequireReflection(Distribution d, double cosThetaO, uint64_t seed, bool failing) {
     const Vec3d wo = Incident(cosThetaO);
     for (const double alpha : {0.01, 0.1, 0.5, 1.0})
-        RequireAll(Reflection(d, alpha, wo), FailingOptions(seed), [=](Vec3d wi) {
-            return ReflectionOnSphere(wo, wi, [=](Vec3d h) { return NormalPdf(d, h, alpha); });
-        });
+        RequireAll(Reflection(d, alpha, wo), failing ? FailingOptions(seed) : Options(seed),
+                   [=](Vec3d wi) {
+                       return ReflectionOnSphere(wo, wi,
+                                                 [=](Vec3d h) { return NormalPdf(d, h, alpha); });
+                   });
 }
 
 void RequireFiniteAtExtremes(Distribution d) {
@@ -142,45 +142,42 @@ TEST_CASE("generated Phong lobe, n = 1") {
     RequirePhong(1, 122);
 }
 
-// pdf(h) = NaN on the horizon (1 / (z^3 exp(tan^2 / alpha^2)) = 1 / (0 * inf)): chi-square,
-// normalisation and support fail at every alpha. f32 also: sample pdf, inverse and closed form
-// off by ~3e-3 (the density and inverse use 1 - z^2 of a float z near 1).
-TEST_CASE("generated Beckmann normals", "[!mayfail]") {
+// The horizon (u.x = 1, which float rounding produces) has density 0, the limit of forms that
+// are 0 * inf there, and tan^2 is (x^2 + y^2) / z^2 near the pole, where 1 - z^2 of a float z
+// near 1 is off by ulp / (1 - z).
+TEST_CASE("generated Beckmann normals") {
     RequireNormals(Distribution::Beckmann, 123);
 }
-// f64: the finite check only. f32: at alpha <= 0.1 the density integrates to 44.5 (0.01) and
-// 1.12 (0.1), the round trip is off by 1.8e-3, and pdf = 0 near the horizon where the closed
-// form is not.
-TEST_CASE("generated GGX normals", "[!mayfail]") {
+TEST_CASE("generated GGX normals") {
     RequireNormals(Distribution::GGX, 125);
 }
 
-// Reflections: besides the finite check, f64 closed forms fail in the Beckmann tails (exp(y)
-// written expm1(y) + 1 loses all digits for y << 0: pdf 1.77e-13 against 6.76e-14), oblique
-// incidence fails chi-square and normalisation where the cells around x = -o hit the cap (as
-// does alpha = 0.01, whose lobe needs more than kFailingCellCap in a cell), and
-// f32 counts preimages twice (pdf(x) = 2 x the sampled pdf at alpha = 0.01).
-TEST_CASE("generated Beckmann reflection, cos theta_o = 1", "[!mayfail]") {
-    RequireReflection(Distribution::Beckmann, 1, 131);
+// Reflections. Normal incidence passes in f64; f32 at alpha = 0.01 is off by ~1e-3 in sample
+// pdf, inverse and closed form (tan^2 of h = normalize(x + o) is written
+// 1 - |x + o|^2 / (x + o)_z^2, which cancels near the pole) and fails chi-square (statistic
+// 237 for Beckmann, 436 for GGX). Oblique incidence (defect (g): samples below the horizon
+// are kept) fails chi-square and normalisation where the cells around x = -o hit the cap (the
+// density ~ 1 / |x + o| there), and sample pdf by ~1e-6 in f64 (pdf ~ 2e4 near x = -o).
+TEST_CASE("generated Beckmann reflection, cos theta_o = 1", AETHER_MAYFAIL_IN_F32) {
+    RequireReflection(Distribution::Beckmann, 1, 131, !kDouble);
 }
 TEST_CASE("generated Beckmann reflection, cos theta_o = 0.5", "[!mayfail]") {
-    RequireReflection(Distribution::Beckmann, 0.5, 133);
+    RequireReflection(Distribution::Beckmann, 0.5, 133, true);
 }
 TEST_CASE("generated Beckmann reflection, cos theta_o = 0.01", "[!mayfail]") {
-    RequireReflection(Distribution::Beckmann, 1e-2, 135);
+    RequireReflection(Distribution::Beckmann, 1e-2, 135, true);
 }
-TEST_CASE("generated GGX reflection, cos theta_o = 1", "[!mayfail]") {
-    RequireReflection(Distribution::GGX, 1, 137);
+TEST_CASE("generated GGX reflection, cos theta_o = 1", AETHER_MAYFAIL_IN_F32) {
+    RequireReflection(Distribution::GGX, 1, 137, !kDouble);
 }
 TEST_CASE("generated GGX reflection, cos theta_o = 0.5", "[!mayfail]") {
-    RequireReflection(Distribution::GGX, 0.5, 139);
+    RequireReflection(Distribution::GGX, 0.5, 139, true);
 }
 TEST_CASE("generated GGX reflection, cos theta_o = 0.01", "[!mayfail]") {
-    RequireReflection(Distribution::GGX, 1e-2, 141);
+    RequireReflection(Distribution::GGX, 1e-2, 141, true);
 }
 
-TEST_CASE("generated microfacet reflection is finite at grazing incidence and alpha 1e-4",
-          "[!mayfail]") {
+TEST_CASE("generated microfacet reflection is finite at grazing incidence and alpha 1e-4") {
     RequireFiniteAtExtremes(Distribution::Beckmann);
     RequireFiniteAtExtremes(Distribution::GGX);
 }

@@ -177,8 +177,8 @@ TEST_CASE("a direction in spherical coordinates has density 1 / |dz dphi|", "[sy
     Result<Density> d = DeriveDensity(s.at("beckmann_normal").output, x);
     REQUIRE(d);
     // D(h) cos(theta_h) = exp(-tan^2 / alpha^2) / (pi alpha^2 cos^3): exp(...) is 1 - u0.
-    CHECK(ToString(d->factor) == "1 / abs(pi * alpha_b^2 * x[2]^3 / (1 - u0))");
-    CHECK(OperationCount(d->factor) == 9);
+    CHECK(ToString(d->factor) == "(1 - u0) / (pi * alpha_b^2 * x[2]^3)");
+    CHECK(OperationCount(d->factor) == 7);
     Result<Density> ggx = DeriveDensity(s.at("ggx_normal").output, x);
     REQUIRE(ggx);
     CHECK(ToString(ggx->factor) == "(1 - u0)^2 / (pi * alpha_g^2 * x[2]^3)");
