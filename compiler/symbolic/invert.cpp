@@ -59,7 +59,13 @@ Result<Inverse> Invert(Expr output, Expr point) {
         work.pop_back();
         if (s.equations.empty()) {
             Preimage p;
-            p.conditions = s.conditions;
+            Replacements solved;
+            for (const auto& [j, value] : s.solved) {
+                solved.emplace(ctx.Uniform(j), value);
+            }
+            for (Expr c : s.conditions) {
+                p.conditions.push_back(Simplify(Substitute(c, solved)));
+            }
             for (int j = 0; j < n; ++j) {
                 auto it = s.solved.find(j);
                 if (it != s.solved.end()) {

@@ -180,8 +180,16 @@ PatternResult PolarPair(const InversionState& s) {
                     break;
                 }
                 Expr angle = sign > 0 ? Atan2(y, x) : Atan2(-y, -x);
+                // The sign of r at the preimage decides the branch: solving r(u) = -hypot may
+                // square the sign away (sqrt(u0) = -h / R), and the image of the wrong branch,
+                // -x, passes a float round trip near the centre.
+                InversionState branch = base;
+                if (!IsConstant(c->rest)) {
+                    Expr zero = ctx.Literal(0);
+                    branch.conditions.push_back(sign > 0 ? Le(zero, c->rest) : Lt(c->rest, zero));
+                }
                 if (const auto wrapped = AngleInSampledRange(c->angle, angle)) {
-                    InversionState n = base;
+                    InversionState n = branch;
                     if (!IsConstant(c->rest)) {
                         n.equations.push_back({c->rest, sign > 0 ? hyp : -hyp});
                     }
@@ -190,7 +198,7 @@ PatternResult PolarPair(const InversionState& s) {
                     continue;
                 }
                 for (int k : kPeriods) {
-                    InversionState n = base;
+                    InversionState n = branch;
                     if (!IsConstant(c->rest)) {
                         n.equations.push_back({c->rest, sign > 0 ? hyp : -hyp});
                     }

@@ -27,8 +27,9 @@ struct InversionState {
     // between non-constant expressions of the uniforms holds, as at the centre of the concentric
     // disk): it carries no probability, so if it cannot be solved it is dropped, not an error.
     bool negligible = false;
-    // Conditions in the point that the preimage must meet besides mapping back (pdf.h): the
-    // signs of a unit vector solved for, where the map's vector has a sign over the unit cube.
+    // Conditions that the preimage must meet besides mapping back (pdf.h), in the point and the
+    // uniforms (solved ones are substituted): the signs of a unit vector solved for where the
+    // map's vector has a sign over the unit cube, the sign of a polar pair's radius.
     std::vector<Expr> conditions;
 };
 

@@ -10,7 +10,6 @@
 #include <functional>
 #include <span>
 #include <unordered_map>
-#include <unordered_set>
 
 namespace aether::symbolic {
 namespace {
@@ -42,73 +41,80 @@ bool Mentions(Expr e, Expr leaf, std::unordered_map<const Node*, bool>& memo) {
     return found;
 }
 
-// The factors of denominators of e that may vanish: the bases of negative powers (and the
-// arguments of logarithms) outside selects (a select's sides are guarded by its condition), split
-// into their factors, with abs and positive powers peeled off, that depend on what `varies` says
-// and that the range analysis does not prove non-zero. exp never vanishes in the reals and a
-// negative power is 0 only where its own base is, so neither is kept.
-class VanishingDenominators {
+// Where e's form is defined: every factor of a denominator (a negative power's base) and every
+// logarithm's argument that may vanish is non-zero. Factors come with abs and positive powers
+// peeled off; those that do not depend on what `varies` says, that the range analysis proves
+// non-zero, or that are exp (never 0 in the reals) are left out. Inside a select each side is
+// checked only where it is taken.
+class DefinedWhere {
 public:
-    explicit VanishingDenominators(std::function<bool(Expr)> varies) : varies_(std::move(varies)) {}
+    explicit DefinedWhere(std::function<bool(Expr)> varies) : varies_(std::move(varies)) {}
 
-    std::vector<Expr> Of(Expr e) {
-        Visit(e);
-        return found_;
+    Expr Of(Expr e) {
+        if (auto it = memo_.find(e.get()); it != memo_.end()) {
+            return it->second;
+        }
+        Context& ctx = e->context();
+        Expr defined = ctx.Bool(true);
+        if (e->Is(NodeKind::Select)) {
+            Expr c = e->operand(0);
+            // A boolean select, not (!c || a) && (c || b): the C++ emitter writes a || b && c
+            // without the parentheses that -Wparentheses asks for.
+            defined = Select(c, Of(e->operand(1)), Of(e->operand(2)));
+        } else {
+            std::vector<Expr> vanishing;
+            if (e->Is(NodeKind::Pow) && e->operand(1)->IsLiteral()
+                && e->operand(1)->value() < Rational(0)) {
+                Factor(e->operand(0), vanishing);
+            }
+            // log 0 = -inf makes a form undefined as a vanishing denominator does.
+            if (e->Is(NodeKind::Log)) {
+                Factor(e->operand(0), vanishing);
+            } else if (e->Is(NodeKind::Log1p)) {
+                Factor(Simplify(1 + e->operand(0)), vanishing);
+            }
+            for (Expr b : vanishing) {
+                defined = And(defined, Ne(b, ctx.Literal(0)));
+            }
+            for (Expr o : e->operands()) {
+                defined = And(defined, Of(o));
+            }
+        }
+        defined = Simplify(defined);
+        memo_.emplace(e.get(), defined);
+        return defined;
     }
 
 private:
-    void Visit(Expr e) {
-        if (!visited_.insert(e.get()).second) {
-            return;
-        }
-        if (e->Is(NodeKind::Select)) {
-            return;
-        }
-        if (e->Is(NodeKind::Pow) && e->operand(1)->IsLiteral()
-            && e->operand(1)->value() < Rational(0)) {
-            Factor(e->operand(0));
-        }
-        // log 0 = -inf makes a form undefined as a vanishing denominator does.
-        if (e->Is(NodeKind::Log)) {
-            Factor(e->operand(0));
-        } else if (e->Is(NodeKind::Log1p)) {
-            Factor(Simplify(1 + e->operand(0)));
-        }
-        for (Expr o : e->operands()) {
-            Visit(o);
-        }
-    }
-
-    void Factor(Expr b) {
+    void Factor(Expr b, std::vector<Expr>& out) {
         if (b->Is(NodeKind::Mul)) {
             for (Expr f : b->operands()) {
-                Factor(f);
+                Factor(f, out);
             }
             return;
         }
         if (b->Is(NodeKind::Abs)) {
-            Factor(b->operand(0));
+            Factor(b->operand(0), out);
             return;
         }
         if (b->Is(NodeKind::Pow) && b->operand(1)->IsLiteral()) {
             if (Rational(0) < b->operand(1)->value()) {
-                Factor(b->operand(0));
+                Factor(b->operand(0), out);
             }
-            return;
+            return; // a negative power is 0 only where its own base is, checked there
         }
         if (b->Is(NodeKind::Exp) || b->IsLiteral() || b->Is(NodeKind::Constant) || !varies_(b)
             || ranges_.IsPositive(b) || ranges_.IsNegative(b)) {
             return;
         }
-        if (std::find(found_.begin(), found_.end(), b) == found_.end()) {
-            found_.push_back(b);
+        if (std::find(out.begin(), out.end(), b) == out.end()) {
+            out.push_back(b);
         }
     }
 
     std::function<bool(Expr)> varies_;
     RangeAnalysis ranges_;
-    std::unordered_set<const Node*> visited_;
-    std::vector<Expr> found_;
+    std::unordered_map<const Node*, Expr> memo_;
 };
 
 // Finite wherever its leaves are: no negative power, logarithm or tangent inside.
@@ -142,15 +148,10 @@ bool PlainPole(Expr value, const std::function<bool(Expr)>& varies) {
 // is taken as 0, which is also the limit of the microfacet densities; elsewhere the value is
 // unchanged.
 Expr WhereDefined(Expr value, std::function<bool(Expr)> varies) {
-    Context& ctx = value->context();
-    Expr defined = ctx.Bool(true);
     if (PlainPole(value, varies)) {
-        return defined;
+        return value->context().Bool(true);
     }
-    for (Expr b : VanishingDenominators(std::move(varies)).Of(value)) {
-        defined = And(defined, Ne(b, ctx.Literal(0)));
-    }
-    return Simplify(defined);
+    return DefinedWhere(std::move(varies)).Of(value);
 }
 
 // A direction x lies on the unit sphere wherever a density in it is evaluated (its guard has

@@ -202,20 +202,22 @@ TEST_CASE("generated Blinn-Phong", "[!mayfail]") {
 
 namespace {
 
-// The finite check (u.x = 1); f32 counts preimages twice (pdf(x) = 2 x the sampled pdf). GGX
-// at alpha 0.1 and normal incidence integrates to 1.055 with 2 cells at kFailingCellCap (not at
-// a cap of 2e5): that failure is the cap's.
+// f32: at normal incidence and alpha 0.1 the density integrates to 4.62 (Beckmann) and 5.33
+// (GGX) with 100 cells at kFailingCellCap, and sample pdf is off by ~1e-5 (tan^2 of the half
+// vector is written 1 - |v|^2 / v_z^2, which cancels near the pole); GGX at (0.5, 0.5)
+// integrates to 0.99998 with 4 cells at the cap.
 // eta = 1 / 1.5 (into glass); (cos theta_o, alpha) = (1, 0.1) and (0.5, 0.5).
 void RequireRefraction(Distribution d, uint64_t seed) {
     for (const auto& [cosThetaO, alpha] : {std::pair{1.0, 0.1}, {0.5, 0.5}})
-        RequireAll(Refraction(d, alpha, Incident(cosThetaO), 1 / 1.5), FailingOptions(seed), {});
+        RequireAll(Refraction(d, alpha, Incident(cosThetaO), 1 / 1.5),
+                   kDouble ? Options(seed) : FailingOptions(seed), {});
 }
 
 } // namespace
 
-TEST_CASE("generated Beckmann refraction", "[!mayfail]") {
+TEST_CASE("generated Beckmann refraction", AETHER_MAYFAIL_IN_F32) {
     RequireRefraction(Distribution::Beckmann, 145);
 }
-TEST_CASE("generated GGX refraction", "[!mayfail]") {
+TEST_CASE("generated GGX refraction", AETHER_MAYFAIL_IN_F32) {
     RequireRefraction(Distribution::GGX, 147);
 }

@@ -84,17 +84,18 @@ TEST_CASE("generated uniform triangle") {
     AETHER_CHECK_PASSES(CheckClosedForm(s, UnitTriangleRegion(), closed, o));
 }
 
-// pdf(0, 0) = inf: the guard of the centre (a = b = 0) enters the density as a branch of its
-// own; the cells around the centre integrate to NaN.
-TEST_CASE("generated concentric disk", "[!mayfail]") {
+// f32: the density integrates to 1.0023, one sample has pdf(x) twice (or 0 times) the sampled
+// pdf, the closed form is off by a relative 1 and 21 preimages do not map back: near the
+// diagonals |a| = |b| a candidate of the other branch passes the float round trip.
+TEST_CASE("generated concentric disk", AETHER_MAYFAIL_IN_F32) {
     static_assert(g::kConcentricDiskMaxPreimages <= kPreimageCapacity);
     const auto closed = [](Vec2d p) {
         return p.x * p.x + p.y * p.y <= 1 ? 1 / std::numbers::pi : 0;
     };
     PlanarCheckOptions o = PlanarOptions(115);
-    // The cells around the centre integrate to NaN whatever the depth, and at the default 18
-    // they take a minute and a half in f32. The density is 1 / pi on the disk and the cells are
-    // clipped to it, so depth 10 integrates every cell of a correct density exactly.
+    // The density is 1 / pi on the disk and the cells are clipped to it, so depth 10 integrates
+    // every cell of a correct density exactly (at the default 18 the f32 cells that fail take a
+    // minute and a half).
     o.simpson.maxDepth = 10;
     RequireAll(AETHER_PLANAR(g, ConcentricDisk), UnitDiskRegion(), o, closed);
 }
@@ -128,11 +129,9 @@ void RequireThinLens(double radius, uint64_t seed) {
 TEST_CASE("generated thin lens point, radius 2") {
     RequireThinLens(2, 117);
 }
-// f32, seed 117 (passes under 118): at one sample pdf(x) and the sampled pdf differ by a
-// relative 1 (pdf(x) twice or 0). Likely cause: the density's second polar branch, through
-// atan2(-y, -x), passes its round trip (tolerance 1e-6 on the squared distance) within ~5e-4 of
-// the centre, so points there are counted twice.
-TEST_CASE("generated thin lens point, radius 0.25", AETHER_MAYFAIL_IN_F32) {
+// The second polar branch, r = -hypot through atan2(-y, -x), passes the f32 round trip within
+// ~5e-4 of the centre; its condition r(u) < 0 (lens_radius sqrt(u0) at the preimage) removes it.
+TEST_CASE("generated thin lens point, radius 0.25") {
     RequireThinLens(0.25, 118);
 }
 
