@@ -27,6 +27,10 @@ struct InversionState {
     // between non-constant expressions of the uniforms holds, as at the centre of the concentric
     // disk): it carries no probability, so if it cannot be solved it is dropped, not an error.
     bool negligible = false;
+    // Conditions that the preimage must meet besides mapping back (pdf.h), in the point and the
+    // uniforms (solved ones are substituted): the signs of a unit vector solved for where the
+    // map's vector has a sign over the unit cube, the sign of a polar pair's radius.
+    std::vector<Expr> conditions;
 };
 
 // A pattern either does not apply (nullopt), or replaces the state by its successors (one per
