@@ -187,8 +187,10 @@ Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage,
     // The upper bound is written 0 < 1 - u (the same test for a double u): 1 - u then
     // simplifies with the preimage, 1 - (1 - e^Y) to e^Y, where u < 1 would fail as soon as
     // u rounds to 1 (Beckmann's tails, e^Y < 2^-53, are then counted as 0).
+    const Expr slack = Simplify(Neg(ctx.Literal(tolerance.cubeSlack)));
     for (Expr u : preimage.u) {
-        guard = And(guard, And(Le(zero, u), sole ? Le(zero, one - u) : Lt(zero, one - u)));
+        guard = And(guard, sole ? And(Le(slack, u), Le(slack, one - u))
+                                : And(Le(zero, u), Lt(zero, one - u)));
     }
     // Sign conditions from the image's bounds: near a sign boundary (z -> 0 on a hemisphere)
     // a mirrored point passes any relative tolerance, so the sign is checked exactly.

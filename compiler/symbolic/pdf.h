@@ -28,15 +28,19 @@ struct PdfForm {
 // ill-conditioned (z from x and y near the horizon: ~1e-12 in double, ~4e-4 in float at the
 // most grazing float sample), and far below the distance of any other branch's image away
 // from the sign boundaries, which the guard's sign conditions handle exactly.
+// `cubeSlack` widens the sole preimage's cube to [-slack, 1 + slack]: a unit vector rounded to
+// float is off the sphere by ~1e-7, which puts u0 = x^2 + y^2 of a grazing direction above 1
+// (in double the band is ~1e-16 wide, and none is needed).
 struct GuardTolerance {
     Rational squared;
-    static GuardTolerance Double() { return {Rational(1, 100000000000000)}; } // (1e-7)^2
-    static GuardTolerance Float() { return {Rational(1, 1000000)}; }          // (1e-3)^2
+    Rational cubeSlack;
+    static GuardTolerance Double() { return {Rational(1, 100000000000000), Rational(0)}; }
+    static GuardTolerance Float() { return {Rational(1, 1000000), Rational(1, 1000000)}; }
 };
 
-// 0 <= u_j < 1 for every j (0 <= u_j <= 1 for the sole preimage of a strategy, which no
-// other candidate can double at the boundary; a rounded preimage of a valid point may land
-// on 1, as x^2 + y^2 does in float at the most grazing directions); x_i >= 0 (or <= 0) for each
+// 0 <= u_j < 1 for every j (-slack <= u_j <= 1 + slack for the sole preimage of a strategy,
+// which no other candidate can double at the boundary; a rounded preimage of a valid point may
+// land on or just past 1, as x^2 + y^2 does in float at the most grazing directions); x_i >= 0 (or <= 0) for each
 // output component that is never negative (positive) over the unit cube, which makes a hemisphere's
 // density exactly 0 below its horizon however close; and |f(u) - x|^2 <= tol^2 (1 + |x|^2).
 Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage,
