@@ -38,10 +38,10 @@ public:
 
     using ExprVisitor::Visit;
 
-    // Lowers the body once per combination of discrete choices: each run takes the outcomes
-    // of `plan_` at the choices it meets (the first item past its end), and the next plan is
-    // the odometer step over the choices that run met, so that a choice made only on some
-    // branches is enumerated only there.
+    // Lowers the body once per combination of discrete choices: at the k-th choice it meets, a
+    // run takes item plan_[k] (item 0 beyond the plan's end), and the next plan is the odometer
+    // step over the choices that run met, so that a choice made only on some branches is
+    // enumerated only there.
     LoweredStrategy Run(const StrategyItem& s) {
         LoweredStrategy result;
         Scope scope;
