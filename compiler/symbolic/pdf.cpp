@@ -1,6 +1,7 @@
 #include "symbolic/pdf.h"
 
 #include "symbolic/context.h"
+#include "symbolic/mutator.h"
 #include "symbolic/ops.h"
 #include "symbolic/range.h"
 #include "symbolic/simplify.h"
@@ -176,6 +177,76 @@ Replacements OnUnitSphere(Expr point) {
     return r;
 }
 
+// For a direction x and a unit vector d (a frame's column), x.d - 1 = -|x - d|^2 / 2: near d
+// the left side cancels (1 - x.d of a float x is off by ulp / (1 - x.d), the inverse of a narrow
+// cone about d), the right side takes the small differences x - d, exact to an ulp. Applied
+// after simplification, which would expand |x - d|^2 again.
+class NearUnitVectors {
+public:
+    explicit NearUnitVectors(Expr point) : point_(point) {}
+
+    Expr Of(Expr e) {
+        if (auto it = memo_.find(e.get()); it != memo_.end()) {
+            return it->second;
+        }
+        Expr r = Rewrite(e);
+        if (!r) {
+            std::vector<Expr> ops;
+            bool changed = false;
+            for (Expr o : e->operands()) {
+                ops.push_back(Of(o));
+                changed = changed || ops.back() != o;
+            }
+            r = changed ? Rebuild(e, std::move(ops)) : e;
+        }
+        memo_.emplace(e.get(), r);
+        return r;
+    }
+
+private:
+    // d with e = dot(point, d), d a unit vector that does not depend on the point.
+    Expr UnitPartner(Expr e) {
+        if (!e->Is(NodeKind::Dot)) {
+            return Expr();
+        }
+        for (int k = 0; k < 2; ++k) {
+            Expr d = e->operand(static_cast<std::size_t>(1 - k));
+            if (e->operand(static_cast<std::size_t>(k)) == point_ && !Mentions(d, point_, mentions_)
+                && Simplify(Dot(d, d))->IsLiteral(Rational(1))) {
+                return d;
+            }
+        }
+        return Expr();
+    }
+
+    Expr Rewrite(Expr e) {
+        if (!e->Is(NodeKind::Add) || e->arity() != 2) {
+            return Expr();
+        }
+        Context& ctx = e->context();
+        for (int k = 0; k < 2; ++k) {
+            Expr c = e->operand(static_cast<std::size_t>(k));
+            Expr t = e->operand(static_cast<std::size_t>(1 - k));
+            if (c->IsLiteral(Rational(-1))) {
+                if (Expr d = UnitPartner(t)) {
+                    return ctx.Literal(-1, 2) * Dot(point_ - d, point_ - d);
+                }
+            }
+            if (c->IsLiteral(Rational(1)) && t->Is(NodeKind::Mul) && t->arity() == 2
+                && t->operand(0)->IsLiteral(Rational(-1))) {
+                if (Expr d = UnitPartner(t->operand(1))) {
+                    return ctx.Literal(1, 2) * Dot(point_ - d, point_ - d);
+                }
+            }
+        }
+        return Expr();
+    }
+
+    Expr point_;
+    std::unordered_map<const Node*, bool> mentions_;
+    std::unordered_map<const Node*, Expr> memo_;
+};
+
 } // namespace
 
 Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage,
@@ -245,14 +316,18 @@ PdfForm AssemblePdf(Expr output, Expr point, const Density& density, const Inver
             Select(And(form.guards.back(), WhereDefined(value, inPoint)), value, ctx.Literal(0)));
         form.densities.push_back(RewriteForAccuracy(value));
     }
-    form.pdf = RewriteForAccuracy(terms.empty() ? ctx.Literal(0) : Simplify(Add(terms)));
+    NearUnitVectors nearUnit(point);
+    const auto forDirections = [&](Expr e) { return direction ? nearUnit.Of(e) : e; };
+    form.pdf =
+        RewriteForAccuracy(terms.empty() ? ctx.Literal(0) : forDirections(Simplify(Add(terms))));
     const Expr atSample = density.atSample;
     const Expr defined = WhereDefined(atSample, [](Expr e) { return e->uniformMask() != 0; });
     form.density.atSample = RewriteForAccuracy(
         defined->IsLiteral() ? atSample : Simplify(Select(defined, atSample, ctx.Literal(0))));
     for (Preimage& p : form.inverse.preimages) {
         for (Expr& u : p.u) {
-            u = RewriteForAccuracy(direction ? Simplify(Substitute(u, onSphere)) : u);
+            u = RewriteForAccuracy(direction ? forDirections(Simplify(Substitute(u, onSphere)))
+                                             : u);
         }
     }
     return form;

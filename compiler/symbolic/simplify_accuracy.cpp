@@ -5,6 +5,7 @@
 #include "symbolic/ops.h"
 #include "symbolic/range.h"
 #include "symbolic/rule.h"
+#include "symbolic/simplify.h"
 
 #include <cmath>
 
@@ -20,12 +21,59 @@ bool NonNegativeUnbounded(const RuleInput& in) {
     return r.lo >= 0 && std::isinf(r.hi);
 }
 
+// The axis k with y = +-v[k], or -1.
+int AxisOfComponent(Expr v, Expr y) {
+    if (!v->shape().IsVector()) {
+        return -1;
+    }
+    for (int k = 0; k < v->shape().rows; ++k) {
+        Expr c = Simplify(Index(v, k));
+        if (c == y || Simplify(-c) == y) {
+            return k;
+        }
+    }
+    return -1;
+}
+
+bool ComponentOf(const RuleInput& in) {
+    return AxisOfComponent(in[kX], in[kY]) >= 0;
+}
+
+// dot(v, v) - v[k]^2: the sum of the squares of the other components.
+Expr OtherSquares(const RuleInput& in) {
+    Expr v = in[kX];
+    const int k = AxisOfComponent(v, in[kY]);
+    std::vector<Expr> squares;
+    for (int i = 0; i < v->shape().rows; ++i) {
+        if (i != k) {
+            squares.push_back(Pow(Simplify(Index(v, i)), in.ctx.Literal(2)));
+        }
+    }
+    return Add(std::move(squares));
+}
+
 } // namespace
 
 const RuleTable& AddAccuracyRules() {
     static Wilds p;
+    static const Expr v = p.ctx.Wild(kX, WildKind::Any, Shape::Vector(3));
     using enum FloatSafety;
     static const RuleTable table = {
+        // dot(v, v) / v[k]^2 - 1 = tan^2 of the angle between v and axis k (the half vector
+        // v = x + o of a reflection about a normal near the pole) is the sum of the other two
+        // squares over v[k]^2, which does not cancel where v[k] dominates.
+        Rewrite(
+            "dot-over-square-minus-one", p.Lit(-1) + Dot(v, v) * Pow(p.y, p.Lit(-2)),
+            [](const RuleInput& in) { return OtherSquares(in) * Pow(in[kY], in.ctx.Literal(-2)); },
+            Rounding)
+            .When(ComponentOf),
+        Rewrite(
+            "one-minus-dot-over-square", p.Lit(1) + p.Lit(-1) * Dot(v, v) * Pow(p.y, p.Lit(-2)),
+            [](const RuleInput& in) {
+                return in.ctx.Literal(-1) * OtherSquares(in) * Pow(in[kY], in.ctx.Literal(-2));
+            },
+            Rounding)
+            .When(ComponentOf),
         // exp(x) - 1 loses every bit as x -> 0 (exp(x) rounds to 1); expm1 is accurate there
         // and agrees elsewhere within an ulp (C99 7.12.6.3).
         Rewrite("exp-minus-one", Exp(p.x) + p.Lit(-1), Expm1(p.x), Rounding),

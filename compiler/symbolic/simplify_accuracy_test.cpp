@@ -20,6 +20,7 @@ using namespace aether::symbolic;
 
 namespace {
 
+// Examples in a vector use v = (a, a, 1).
 struct Example {
     const char* rule;
     std::function<Expr(Context&, Expr a)> input;
@@ -27,12 +28,21 @@ struct Example {
     double a; // where the input cancels
 };
 
+Bindings At(double a) {
+    Bindings b;
+    b.parameters["a"] = Value::Scalar(a);
+    b.parameters["v"] = Value::Vector({a, a, 1});
+    return b;
+}
+
 Expr L(Context& ctx, std::int64_t n) {
     return ctx.Literal(n);
 }
 
 // clang-format off
 const std::vector<Example> kExamples = {
+    {"dot-over-square-minus-one", [](Context& c, Expr) { Expr v = c.Parameter("v", Shape::Vector(3)); return Dot(v, v) / Pow(Index(v, 2), L(c, 2)) - 1; }, "(v[0]^2 + v[1]^2) / v[2]^2", 1e-3},
+    {"one-minus-dot-over-square", [](Context& c, Expr) { Expr v = c.Parameter("v", Shape::Vector(3)); return 1 - Dot(v, v) / Pow(Index(v, 2), L(c, 2)); }, "-(v[0]^2 + v[1]^2) / v[2]^2", 1e-3},
     {"exp-minus-one", [](Context&, Expr a) { return Exp(a) - 1; }, "expm1(a)", 1e-5},
     {"one-minus-exp", [](Context&, Expr a) { return 1 - Exp(a); }, "-expm1(a)", 1e-5},
     {"one-minus-reciprocal", [](Context&, Expr a) { return 1 - Pow(1 + a, Rational(-1)); }, "a / (1 + a)", 1e-5},
@@ -78,8 +88,7 @@ TEST_CASE("every accuracy rule fires on its example, keeps its value and gains a
         CHECK(ToString(output) == example.expected);
         // An identity: 1e-12 relative at moderate points, where neither form cancels.
         for (int i = 0; i < 50; ++i) {
-            Bindings b;
-            b.parameters["a"] = Value::Scalar(moderate(rng));
+            const Bindings b = At(moderate(rng));
             const double x = EvaluateScalar(input, b);
             CHECK(std::fabs(x - EvaluateScalar(output, b)) <= 1e-12 * std::fabs(x));
         }
@@ -87,8 +96,7 @@ TEST_CASE("every accuracy rule fires on its example, keeps its value and gains a
         // truth to ~1e-16, far below a float ulp. The rewritten form in float stays within 4
         // ulps of it; the original loses at least 2^7 ulps (each example point is one where the
         // original cancels more than 10 bits and its rounding error is not by chance small).
-        Bindings b;
-        b.parameters["a"] = Value::Scalar(static_cast<float>(example.a));
+        const Bindings b = At(static_cast<float>(example.a));
         const float truth = static_cast<float>(EvaluateScalar(output, b));
         CHECK(UlpsApart(EvaluateScalarFloat(output, b), truth) <= 4);
         CHECK(UlpsApart(EvaluateScalarFloat(input, b), truth) >= 128);

@@ -56,12 +56,12 @@ double ReflectionOnSphere(Vec3d o, Vec3d x, NormalPDF normalPdf) {
 
 enum class Distribution { Beckmann, GGX };
 
-// Per-cell quadrature cap of the [!mayfail] cases, below the harness's 2e7: there a NaN on a
-// cell edge (the Beckmann density at the horizon) or an unbounded density (a reflection kept
-// below the horizon has density ~ 1 / |x + o| near x = -o) exhausts any cap, and at 2e7 the
-// hundreds of such cells would take minutes per strategy. A lower cap can only add failures ("cells
-// hit the quadrature budget"), never hide one; 5e4 is still above what a smooth or alpha >= 0.1
-// lobe's cells need (~10^3 to 10^4). Restore the default when a case passes again.
+// Per-cell quadrature cap of the [!mayfail] cases, below the harness's 2e7: there an unbounded
+// density (a reflection kept below the horizon has density ~ 1 / |x + o| near x = -o) or a NaN
+// on a cell edge exhausts any cap, and at 2e7 the hundreds of such cells would take minutes per
+// strategy. A lower cap can only add failures ("cells hit the quadrature budget"), never hide
+// one; 5e4 is still above what a smooth or alpha >= 0.1 lobe's cells need (~10^3 to 10^4).
+// Restore the default when a case passes again.
 constexpr int64_t kFailingCellCap = 50'000;
 
 DirectionCheckOptions FailingOptions(uint64_t seed, std::function<bool(Vec3d)> support = {}) {
@@ -152,14 +152,11 @@ TEST_CASE("generated GGX normals") {
     RequireNormals(Distribution::GGX, 125);
 }
 
-// Reflections. Normal incidence passes in f64; f32 at alpha = 0.01 is off by ~1e-3 in sample
-// pdf, inverse and closed form (tan^2 of h = normalize(x + o) is written
-// 1 - |x + o|^2 / (x + o)_z^2, which cancels near the pole) and fails chi-square (statistic
-// 237 for Beckmann, 436 for GGX). Oblique incidence (defect (g): samples below the horizon
-// are kept) fails chi-square and normalisation where the cells around x = -o hit the cap (the
-// density ~ 1 / |x + o| there), and sample pdf by ~1e-6 in f64 (pdf ~ 2e4 near x = -o).
-TEST_CASE("generated Beckmann reflection, cos theta_o = 1", AETHER_MAYFAIL_IN_F32) {
-    RequireReflection(Distribution::Beckmann, 1, 131, !kDouble);
+// Reflections. Oblique incidence (samples below the horizon are kept: the language has no
+// rejection yet) fails chi-square and normalisation where the cells around x = -o hit the cap
+// (the density ~ 1 / |x + o| there), and sample pdf by ~1e-6 in f64 (pdf ~ 2e4 near x = -o).
+TEST_CASE("generated Beckmann reflection, cos theta_o = 1") {
+    RequireReflection(Distribution::Beckmann, 1, 131, false);
 }
 TEST_CASE("generated Beckmann reflection, cos theta_o = 0.5", "[!mayfail]") {
     RequireReflection(Distribution::Beckmann, 0.5, 133, true);
@@ -167,8 +164,8 @@ TEST_CASE("generated Beckmann reflection, cos theta_o = 0.5", "[!mayfail]") {
 TEST_CASE("generated Beckmann reflection, cos theta_o = 0.01", "[!mayfail]") {
     RequireReflection(Distribution::Beckmann, 1e-2, 135, true);
 }
-TEST_CASE("generated GGX reflection, cos theta_o = 1", AETHER_MAYFAIL_IN_F32) {
-    RequireReflection(Distribution::GGX, 1, 137, !kDouble);
+TEST_CASE("generated GGX reflection, cos theta_o = 1") {
+    RequireReflection(Distribution::GGX, 1, 137, false);
 }
 TEST_CASE("generated GGX reflection, cos theta_o = 0.5", "[!mayfail]") {
     RequireReflection(Distribution::GGX, 0.5, 139, true);
@@ -182,9 +179,11 @@ TEST_CASE("generated microfacet reflection is finite at grazing incidence and al
     RequireFiniteAtExtremes(Distribution::GGX);
 }
 
-// NaN sampled pdf at u = (0, 0) at normal incidence (h on the horizon, o . h = 0); at oblique
-// incidence chi-square and normalisation fail with the cells around x = -o at the cap; f32
-// also fails sample pdf (pdf(x) up to 12.6 x off), inverse and closed form.
+// Oblique incidence (samples below the horizon are kept, as for the microfacet reflections):
+// at n = 1 chi-square and normalisation fail with the cells around x = -o at the cap and sample
+// pdf is off by 1.5e-7 in f64 (pdf ~ 6e3 near x = -o); in f32 the cells there integrate to NaN
+// and sample pdf (pdf(x) up to 12.6 x off), inverse and closed form fail at n = 1 and 100.
+// f32 at normal incidence: the closed form is off by 1.3e-4 in the tail (pdf 2.4e-12).
 // (cos theta_o, n): a lobe at normal incidence, a broad and a sharp one at oblique incidence;
 // the suite's time allows three (each costs ~3 s, the strategy's pdf being long).
 TEST_CASE("generated Blinn-Phong", "[!mayfail]") {
@@ -202,22 +201,17 @@ TEST_CASE("generated Blinn-Phong", "[!mayfail]") {
 
 namespace {
 
-// f32: at normal incidence and alpha 0.1 the density integrates to 4.62 (Beckmann) and 5.33
-// (GGX) with 100 cells at kFailingCellCap, and sample pdf is off by ~1e-5 (tan^2 of the half
-// vector is written 1 - |v|^2 / v_z^2, which cancels near the pole); GGX at (0.5, 0.5)
-// integrates to 0.99998 with 4 cells at the cap.
 // eta = 1 / 1.5 (into glass); (cos theta_o, alpha) = (1, 0.1) and (0.5, 0.5).
 void RequireRefraction(Distribution d, uint64_t seed) {
     for (const auto& [cosThetaO, alpha] : {std::pair{1.0, 0.1}, {0.5, 0.5}})
-        RequireAll(Refraction(d, alpha, Incident(cosThetaO), 1 / 1.5),
-                   kDouble ? Options(seed) : FailingOptions(seed), {});
+        RequireAll(Refraction(d, alpha, Incident(cosThetaO), 1 / 1.5), Options(seed), {});
 }
 
 } // namespace
 
-TEST_CASE("generated Beckmann refraction", AETHER_MAYFAIL_IN_F32) {
+TEST_CASE("generated Beckmann refraction") {
     RequireRefraction(Distribution::Beckmann, 145);
 }
-TEST_CASE("generated GGX refraction", AETHER_MAYFAIL_IN_F32) {
+TEST_CASE("generated GGX refraction") {
     RequireRefraction(Distribution::GGX, 147);
 }

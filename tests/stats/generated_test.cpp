@@ -180,13 +180,9 @@ void RequireSphereLightCone(double radius, DirectionCheckOptions o) {
 TEST_CASE("generated sphere light cone, radius 2.4") {
     RequireSphereLightCone(2.4, Options(151));
 }
-// f32: cells at the cone's edge exhaust the quadrature, the mass comes to 1.00097 (5 cells at
-// the default cap; 1.0147, 16 cells at the cap below), and the round trip is off by 4.1e-5
-// (u.x = (1 - x . n) / (1 - cos theta_max) cancels in float). In f32 the per-cell cap is 5e4
-// (generated_bsdf_test.cpp's kFailingCellCap): at 2e7 those cells take 45 s.
-TEST_CASE("generated sphere light cone, radius 0.3", AETHER_MAYFAIL_IN_F32) {
-    DirectionCheckOptions o = Options(153);
-    if (!kDouble)
-        o.integration.maxEvaluationsPerCell = 50'000;
-    RequireSphereLightCone(0.3, o);
+// 1 - cos theta_max is written s / (1 + sqrt(1 - s)) and 1 - x . n as |x - n|^2 / 2, so
+// neither the density nor u.x = (1 - x . n) / (1 - cos theta_max) cancels in f32 for this
+// narrow cone (they did by ~1e-3 and 4.1e-5).
+TEST_CASE("generated sphere light cone, radius 0.3") {
+    RequireSphereLightCone(0.3, Options(153));
 }
