@@ -52,7 +52,7 @@ Result<Inverse> Invert(Expr output, Expr point) {
     const int n = 64 - std::countl_zero(mask);
     Context& ctx = output->context();
     Inverse inverse;
-    std::vector<InversionState> work{InversionState{{{output, point}}, {}, false, {}}};
+    std::vector<InversionState> work{InversionState{{{output, point}}, {}, false, {}, {}}};
     std::size_t created = 1;
     while (!work.empty()) {
         InversionState s = Settle(std::move(work.back()), ctx);
@@ -65,6 +65,9 @@ Result<Inverse> Invert(Expr output, Expr point) {
             }
             for (Expr c : s.conditions) {
                 p.conditions.push_back(Simplify(Substitute(c, solved)));
+            }
+            for (Expr c : s.sides) {
+                p.sides.push_back(Simplify(Substitute(c, solved)));
             }
             for (int j = 0; j < n; ++j) {
                 auto it = s.solved.find(j);

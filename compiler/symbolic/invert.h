@@ -20,6 +20,10 @@ struct Preimage {
     // h = -normalize(x + wo) reflects wo to the same x as h = normalize(x + wo), and only the
     // sign of h_z tells which of the two the sampled normal can be.
     std::vector<Expr> conditions = {};
+    // The sides of the map's selects this candidate was solved for, in the point: checked with
+    // a slack of a few ulps (pdf.h), since where the pieces meet the candidate may round to
+    // either side.
+    std::vector<Expr> sides = {};
 };
 
 struct Inverse {

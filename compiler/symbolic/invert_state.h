@@ -31,6 +31,8 @@ struct InversionState {
     // uniforms (solved ones are substituted): the signs of a unit vector solved for where the
     // map's vector has a sign over the unit cube, the sign of a polar pair's radius.
     std::vector<Expr> conditions;
+    // The sides of the selects the state was solved for (c or not c, in the uniforms).
+    std::vector<Expr> sides;
 };
 
 // A pattern either does not apply (nullopt), or replaces the state by its successors (one per

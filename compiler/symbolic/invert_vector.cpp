@@ -115,6 +115,13 @@ PatternResult Piecewise(const InversionState& s) {
         for (const Replacements* side : {&thenSide, &elseSide}) {
             InversionState n = s;
             n.negligible = s.negligible || NullSide(s, condition, side == &thenSide);
+            // Where the pieces meet continuously (the concentric disk's diagonals) the other
+            // side's candidate maps back within a float tolerance, so the side is checked at
+            // the preimage too. Not where the other side has measure zero (b != 0 before
+            // dividing by b): its points, the disk's centre, are reached through this side.
+            if (!NullSide(s, condition, true) && !NullSide(s, condition, false)) {
+                n.sides.push_back(side == &thenSide ? condition : Not(condition));
+            }
             for (Equation& e : n.equations) {
                 e.lhs = Substitute(e.lhs, *side);
                 if (e.lhs->shape().IsScalar()) {

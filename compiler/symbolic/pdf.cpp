@@ -278,6 +278,20 @@ Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage,
     for (Expr c : preimage.conditions) {
         guard = And(guard, c);
     }
+    // A side a < b or a <= b is checked as a - b <= slack (|a| + |b|), the slack the squared
+    // tolerance (1e-6 in float, 1e-14 in double: a few ulps of the rounded preimage):
+    // candidates on either side of a seam within it both count, a band far narrower than the
+    // round trip's.
+    const Expr slack = ctx.Literal(tolerance.squared);
+    for (Expr c : preimage.sides) {
+        Expr side = Simplify(c);
+        if (side->Is(NodeKind::Lt) || side->Is(NodeKind::Le)) {
+            Expr a = side->operand(0);
+            Expr b = side->operand(1);
+            side = Le(a - b, slack * (Abs(a) + Abs(b)));
+        }
+        guard = And(guard, side);
+    }
     Expr residual = Substitute(output, Binding(ctx, preimage)) - point;
     return Simplify(And(guard, Le(SquaredNorm(residual),
                                   ctx.Literal(tolerance.squared) * (1 + SquaredNorm(point)))));

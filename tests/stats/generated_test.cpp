@@ -84,9 +84,10 @@ TEST_CASE("generated uniform triangle") {
     AETHER_CHECK_PASSES(CheckClosedForm(s, UnitTriangleRegion(), closed, o));
 }
 
-// f32: the density integrates to 1.0023, one sample has pdf(x) twice (or 0 times) the sampled
-// pdf, the closed form is off by a relative 1 and 21 preimages do not map back: near the
-// diagonals |a| = |b| a candidate of the other branch passes the float round trip.
+// f32: sample pdf fails (worst relative difference 6.2e-4): the vertical branch's density is a
+// long Jacobian form, not 1 / pi, and loses ~1e-5 to 1e-4 near the centre; within the slack of
+// the side check (1e-6 relative) of a diagonal |a| = |b| both branches count (pdf(x) twice the
+// sampled pdf); and the sample at the centre has density 0.
 TEST_CASE("generated concentric disk", AETHER_MAYFAIL_IN_F32) {
     static_assert(g::kConcentricDiskMaxPreimages <= kPreimageCapacity);
     const auto closed = [](Vec2d p) {
