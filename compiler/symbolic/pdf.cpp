@@ -284,13 +284,13 @@ Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage,
     // tolerance (1e-6 in float, 1e-14 in double: a few ulps of the rounded preimage):
     // candidates on either side of a seam within it both count, a band far narrower than the
     // round trip's.
-    const Expr slack = ctx.Literal(tolerance.squared);
+    const Expr sideSlack = ctx.Literal(tolerance.squared);
     for (Expr c : preimage.sides) {
         Expr side = Simplify(c);
         if (side->Is(NodeKind::Lt) || side->Is(NodeKind::Le)) {
             Expr a = side->operand(0);
             Expr b = side->operand(1);
-            side = Le(a - b, slack * (Abs(a) + Abs(b)));
+            side = Le(a - b, sideSlack * (Abs(a) + Abs(b)));
         }
         guard = And(guard, side);
     }
