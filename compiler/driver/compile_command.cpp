@@ -153,6 +153,7 @@ ExitCode RunCompile(const CompileOptions& opts, std::ostream& err) {
                 kb.probability = lower::ChoiceProbability(branch, ctx);
                 kb.output = branch.output;
                 kb.dimensions = branch.dimensions;
+                kb.accepted = branch.accepted;
                 kb.form = derived->forms[b];
                 k.branches.push_back(std::move(kb));
             }

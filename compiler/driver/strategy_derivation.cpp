@@ -88,7 +88,8 @@ std::optional<DerivedStrategy> DeriveStrategy(const frontend::StrategyItem& stra
                              + " it gives " + Tuple(bad->back));
             return std::nullopt;
         }
-        auto derived = lower::PdfWithInverse(s.Output(), result.point, u, tolerance);
+        auto derived = lower::PdfWithInverse(s.Output(), result.point, u, tolerance,
+                                             s.branches.front().accepted);
         if (!derived) {
             CannotDerive(strategy, derived.error(), map, diags);
             return std::nullopt;
@@ -103,7 +104,8 @@ std::optional<DerivedStrategy> DeriveStrategy(const frontend::StrategyItem& stra
                                    "which has probabilities but no density");
                 return std::nullopt;
             }
-            auto derived = symbolic::DerivePdf(branch.output, result.point, tolerance);
+            auto derived =
+                symbolic::DerivePdf(branch.output, result.point, tolerance, branch.accepted);
             if (!derived) {
                 CannotDerive(strategy, derived.error(), map, diags);
                 return std::nullopt;

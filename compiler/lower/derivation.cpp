@@ -68,14 +68,15 @@ private:
 
 symbolic::Result<symbolic::PdfForm> PdfWithInverse(Expr output, Expr point,
                                                    const std::vector<Expr>& inverse,
-                                                   const symbolic::GuardTolerance& tolerance) {
+                                                   const symbolic::GuardTolerance& tolerance,
+                                                   Expr accepted) {
     symbolic::Result<symbolic::Density> density = symbolic::DeriveDensity(output, point);
     if (!density) {
         return density.error();
     }
     return symbolic::AssemblePdf(
         output, point, *density,
-        symbolic::Inverse{{symbolic::Preimage{inverse}}, {"user-supplied"}}, tolerance);
+        symbolic::Inverse{{symbolic::Preimage{inverse}}, {"user-supplied"}}, tolerance, accepted);
 }
 
 bool IsOneToOne(const LoweredStrategy& strategy, Expr point,
@@ -88,6 +89,9 @@ bool IsOneToOne(const LoweredStrategy& strategy, Expr point,
         InteriorSamples samples(int(branch.dimensions.size()), 20261213);
         for (int n = 0; n < 64; ++n) {
             b.uniforms = samples.Next();
+            if (branch.accepted && symbolic::EvaluateScalar(branch.accepted, b) == 0) {
+                continue; // a rejected sample has no density to compare
+            }
             b.parameters.insert_or_assign(point->name(), symbolic::Evaluate(branch.output, b));
             int valid = 0;
             for (const symbolic::PdfForm& form : forms) {

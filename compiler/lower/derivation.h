@@ -16,7 +16,8 @@ namespace aether::lower {
 symbolic::Result<symbolic::PdfForm>
 PdfWithInverse(symbolic::Expr output, symbolic::Expr point,
                const std::vector<symbolic::Expr>& inverse,
-               const symbolic::GuardTolerance& tolerance = symbolic::GuardTolerance::Double());
+               const symbolic::GuardTolerance& tolerance = symbolic::GuardTolerance::Double(),
+               symbolic::Expr accepted = {});
 
 // A failed round trip of a user-supplied inverse: where, and what came back.
 struct RoundTripFailure {

@@ -54,6 +54,7 @@ public:
             nextUniform_ = 0;
             choices_.clear();
             warps_.clear();
+            accepted_ = Expr();
             scopes_.assign(1, scope);
             const Expr output = LowerBody(*s.body, s.name.range);
             result.uniformCount = std::max(result.uniformCount, nextUniform_);
@@ -336,6 +337,10 @@ private:
                          "taking tuples apart is not lowered to the symbolic engine yet");
                 }
                 scopes_.back()[let->binding.name->name] = Visit(*let->value);
+            } else if (const auto* require = RequireCall(*s)) {
+                const Expr condition = Visit(*require->arguments.front().value);
+                accepted_ = accepted_ ? symbolic::And(accepted_, condition) : condition;
+                acceptedRange_ = require->range;
             } else if (const auto* ret = s->As<ReturnStmt>()) {
                 if (!ret->value) {
                     Fail(ret->range, "a strategy returns its value");
@@ -344,8 +349,8 @@ private:
                 scopes_.pop_back();
                 return value;
             } else {
-                Fail(s->range, "only 'let' and 'return' are lowered in strategy bodies; write "
-                               "choices as if-expressions");
+                Fail(s->range, "only 'let', 'require' and 'return' are lowered in strategy "
+                               "bodies");
             }
         }
         if (!body.tail) {
@@ -357,6 +362,14 @@ private:
     }
 
     Expr LowerValueBlock(const Block& block) { return LowerBody(block, block.range); }
+
+    // `require(condition);` as a statement, or null.
+    static const CallExpr* RequireCall(const Stmt& s) {
+        const auto* statement = s.As<ExprStmt>();
+        const auto* call = statement ? statement->expr->As<CallExpr>() : nullptr;
+        const auto* callee = call ? call->callee->As<NameExpr>() : nullptr;
+        return callee && callee->name == "require" && call->arguments.size() == 1 ? call : nullptr;
+    }
 
     Expr Uniform() { return ctx_.Uniform(nextUniform_++); }
 
@@ -386,6 +399,8 @@ private:
     std::vector<int> plan_;               // outcomes this run takes, by choice in order
     std::vector<DiscreteChoice> choices_; // the choices this run has met
     std::vector<TableWarp> warps_;        // the tables this run has sampled
+    Expr accepted_;                       // this run's require(...)s, conjoined
+    SourceRange acceptedRange_;           // the last of them
     std::map<std::string, int> tables_;   // the strategy's table parameters
 };
 
@@ -462,7 +477,7 @@ Expr Lowering::Choose(const CallExpr& e) {
 
 // The run's output with its uniforms renumbered to the dimensions it uses, in order.
 LoweredBranch Lowering::Branch(Expr output) {
-    LoweredBranch branch{choices_, warps_, output, {}};
+    LoweredBranch branch{choices_, warps_, output, {}, {}};
     symbolic::Replacements renumber;
     const std::uint64_t mask = output->uniformMask();
     for (int d = 0; d < 64; ++d) {
@@ -488,6 +503,13 @@ LoweredBranch Lowering::Branch(Expr output) {
         }
     }
     branch.output = symbolic::Substitute(output, renumber);
+    if (accepted_) {
+        if ((accepted_->uniformMask() & ~mask) != 0) {
+            Fail(acceptedRange_, "this condition depends on a uniform the value does not, which "
+                                 "the value's inverse cannot recover");
+        }
+        branch.accepted = symbolic::Simplify(symbolic::Substitute(accepted_, renumber));
+    }
     return branch;
 }
 

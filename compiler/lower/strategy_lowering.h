@@ -57,6 +57,8 @@ struct LoweredBranch {
     std::vector<TableWarp> warps;
     symbolic::Expr output;
     std::vector<int> dimensions;
+    // The conjunction of the branch's require(condition)s, in the same uniforms; null without.
+    symbolic::Expr accepted;
 };
 
 // The probability of a branch's choices: the product of w_outcome / sum(w) over them (0 for a

@@ -159,6 +159,16 @@ CallTyping TypeBuiltinCall(std::string_view name, const std::vector<std::string>
         }
         return {name == "uniform" ? types.Float() : types.Vector(name == "uniform2" ? 2 : 3), ""};
     }
+    // A strategy's require(condition): no sample where the condition fails.
+    if (name == "require") {
+        if (auto e = arity(1)) {
+            return *e;
+        }
+        if (!opaque && !args[0]->Is(TypeKind::Bool)) {
+            return NoOverload(name, args, "a bool");
+        }
+        return {types.Void(), ""};
+    }
     if (name == "choose") {
         if (n != 1 && n != 2) {
             return {nullptr, "'choose' takes the items and, optionally, their weights"};

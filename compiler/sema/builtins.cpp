@@ -58,6 +58,7 @@ constexpr std::array kBuiltins = {
     Builtin{"uniform2", K::Function, C::Sampling},
     Builtin{"uniform3", K::Function, C::Sampling},
     Builtin{"choose", K::Function, C::Sampling},
+    Builtin{"require", K::Function, C::Sampling},
     // The integrator's environment.
     Builtin{"film", K::Global, C::Estimation},
     Builtin{"integrand", K::Function, C::Estimation},

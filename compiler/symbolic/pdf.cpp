@@ -299,7 +299,7 @@ Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage,
                                   ctx.Literal(tolerance.squared) * (1 + SquaredNorm(point)))));
 }
 
-Result<PdfForm> DerivePdf(Expr output, Expr point, const GuardTolerance& tolerance) {
+Result<PdfForm> DerivePdf(Expr output, Expr point, const GuardTolerance& tolerance, Expr accepted) {
     Result<Density> density = DeriveDensity(output, point);
     if (!density) {
         return density.error();
@@ -308,11 +308,11 @@ Result<PdfForm> DerivePdf(Expr output, Expr point, const GuardTolerance& toleran
     if (!inverse) {
         return inverse.error();
     }
-    return AssemblePdf(output, point, *density, *inverse, tolerance);
+    return AssemblePdf(output, point, *density, *inverse, tolerance, accepted);
 }
 
 PdfForm AssemblePdf(Expr output, Expr point, const Density& density, const Inverse& inverse,
-                    const GuardTolerance& tolerance) {
+                    const GuardTolerance& tolerance, Expr accepted) {
     Context& ctx = output->context();
     PdfForm form{Expr(), density, inverse, {}, {}};
     std::vector<Expr> terms;
@@ -322,12 +322,32 @@ PdfForm AssemblePdf(Expr output, Expr point, const Density& density, const Inver
     const bool direction = density.measure == Measure::SolidAngle && point->shape().IsVector()
                            && point->shape().rows == 3;
     const Replacements onSphere = direction ? OnUnitSphere(point) : Replacements();
+    // A condition on the value's components (wi.z > 0) is checked on the point's, exactly; one
+    // that needs the uniforms, at each preimage.
+    Expr acceptedInPoint;
+    if (accepted) {
+        Replacements components;
+        const int n = output->shape().IsScalar() ? 1 : output->shape().rows;
+        for (int i = 0; i < n; ++i) {
+            components.emplace(n == 1 ? Simplify(output) : Simplify(Index(output, i)),
+                               n == 1 ? point : Index(point, i));
+        }
+        const Expr c = Simplify(Substitute(accepted, components));
+        if (c->uniformMask() == 0) {
+            acceptedInPoint = c;
+        }
+    }
     for (const Preimage& p : inverse.preimages) {
         Expr value = Simplify(Substitute(density.factor, Binding(ctx, p)) * density.pointFactor);
         if (direction) {
             value = Simplify(Substitute(value, onSphere));
         }
-        form.guards.push_back(ForwardGuard(output, point, p, tolerance, sole));
+        Expr guard = ForwardGuard(output, point, p, tolerance, sole);
+        if (accepted) {
+            guard = Simplify(And(guard, acceptedInPoint ? acceptedInPoint
+                                                        : Substitute(accepted, Binding(ctx, p))));
+        }
+        form.guards.push_back(guard);
         terms.push_back(
             Select(And(form.guards.back(), WhereDefined(value, inPoint)), value, ctx.Literal(0)));
         form.densities.push_back(RewriteForAccuracy(value));
@@ -336,7 +356,8 @@ PdfForm AssemblePdf(Expr output, Expr point, const Density& density, const Inver
     const auto forDirections = [&](Expr e) { return direction ? nearUnit.Of(e) : e; };
     form.pdf =
         RewriteForAccuracy(terms.empty() ? ctx.Literal(0) : forDirections(Simplify(Add(terms))));
-    const Expr atSample = density.atSample;
+    const Expr atSample =
+        accepted ? Simplify(Select(accepted, density.atSample, ctx.Literal(0))) : density.atSample;
     const Expr defined = WhereDefined(atSample, [](Expr e) { return e->uniformMask() != 0; });
     form.density.atSample = RewriteForAccuracy(
         defined->IsLiteral() ? atSample : Simplify(Select(defined, atSample, ctx.Literal(0))));

@@ -40,17 +40,22 @@ struct GuardTolerance {
 
 // 0 <= u_j < 1 for every j (-slack <= u_j <= 1 + slack for the sole preimage of a strategy,
 // which no other candidate can double at the boundary; a rounded preimage of a valid point may
-// land on or just past 1, as x^2 + y^2 does in float at the most grazing directions); x_i >= 0 (or <= 0) for each
-// output component that is never negative (positive) over the unit cube, which makes a hemisphere's
-// density exactly 0 below its horizon however close; and |f(u) - x|^2 <= tol^2 (1 + |x|^2).
+// land on or just past 1, as x^2 + y^2 does in float at the most grazing directions); x_i >= 0 (or
+// <= 0) for each output component that is never negative (positive) over the unit cube, which makes
+// a hemisphere's density exactly 0 below its horizon however close; and |f(u) - x|^2 <= tol^2 (1 +
+// |x|^2).
 Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage,
                   const GuardTolerance& tolerance = GuardTolerance::Double(), bool sole = false);
 
+// `accepted`, when given, is a condition in the uniforms under which the strategy produces a
+// sample (its `require`s): each preimage's guard also checks it at the preimage, and the
+// density at the sample is 0 where it fails (a rejected sample).
 Result<PdfForm> DerivePdf(Expr output, Expr point,
-                          const GuardTolerance& tolerance = GuardTolerance::Double());
+                          const GuardTolerance& tolerance = GuardTolerance::Double(),
+                          Expr accepted = {});
 
 // The pdf from a density and an inverse found elsewhere (a user-supplied inverse).
 PdfForm AssemblePdf(Expr output, Expr point, const Density& density, const Inverse& inverse,
-                    const GuardTolerance& tolerance = GuardTolerance::Double());
+                    const GuardTolerance& tolerance = GuardTolerance::Double(), Expr accepted = {});
 
 } // namespace aether::symbolic

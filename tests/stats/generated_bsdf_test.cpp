@@ -4,13 +4,12 @@
 // Blinn-Phong and the refractions. The closed forms are reference_pdfs.h's; reference_pdfs.h
 // has none for refraction, so the refractions go through every check but that one.
 //
-// The generated reflections keep every sample: a reflection below the horizon is returned, not
-// rejected as in the hand-written MicrofacetReflection, so the density integrates to 1 over the
-// whole sphere and has no support to check beyond it; their closed form is reference::Reflection
-// continued below the horizon (ReflectionOnSphere).
+// The generated reflections (and Blinn-Phong) require their direction above the surface, as
+// the hand-written MicrofacetReflection rejects the others: a sample of density 0 is no sample
+// for the harness (Rejecting), and the density integrates to the share of samples above.
 //
-// Cases tagged [!mayfail] fail checks through defects of the generated code, written down at
-// each case; they run with kFailingCellCap.
+// Cases tagged [!mayfail] (in one precision: AETHER_MAYFAIL_IN_F32) fail checks through
+// defects of the generated code, written down at each case.
 #include "blinn_phong.h"
 #include "generated_common.h"
 #include "microfacet.h"
@@ -56,20 +55,6 @@ double ReflectionOnSphere(Vec3d o, Vec3d x, NormalPDF normalPdf) {
 
 enum class Distribution { Beckmann, GGX };
 
-// Per-cell quadrature cap of the [!mayfail] cases, below the harness's 2e7: there an unbounded
-// density (a reflection kept below the horizon has density ~ 1 / |x + o| near x = -o) or a NaN
-// on a cell edge exhausts any cap, and at 2e7 the hundreds of such cells would take minutes per
-// strategy. A lower cap can only add failures ("cells hit the quadrature budget"), never hide
-// one; 5e4 is still above what a smooth or alpha >= 0.1 lobe's cells need (~10^3 to 10^4).
-// Restore the default when a case passes again.
-constexpr int64_t kFailingCellCap = 50'000;
-
-DirectionCheckOptions FailingOptions(uint64_t seed, std::function<bool(Vec3d)> support = {}) {
-    DirectionCheckOptions o = Options(seed, std::move(support));
-    o.integration.maxEvaluationsPerCell = kFailingCellCap;
-    return o;
-}
-
 DirectionStrategy Normals(Distribution d, double alpha) {
     const F a = F(alpha);
     DirectionStrategy s = d == Distribution::Beckmann ? AETHER_DIRECTION(g, BeckmannNormal, a)
@@ -82,13 +67,33 @@ double NormalPdf(Distribution d, Vec3d h, double alpha) {
                                        : reference::GGXNormal(h, alpha);
 }
 
+// A strategy whose `require` fails returns density 0: for the harness, no sample.
+DirectionStrategy Rejecting(DirectionStrategy s) {
+    const auto sample = s.sample;
+    s.sample = [sample](Vec2d u) -> std::optional<DirectionSample> {
+        std::optional<DirectionSample> r = sample(u);
+        if (r && r->pdf == 0)
+            return std::nullopt;
+        return r;
+    };
+    return s;
+}
+
+// Reflections stay above the surface (their require): the density integrates to the share
+// of samples above it, and rejections are a cell of their own in the chi-square test.
+DirectionCheckOptions ReflectionOptions(uint64_t seed) {
+    DirectionCheckOptions o = Options(seed, Upper);
+    o.mayReject = true;
+    return o;
+}
+
 DirectionStrategy Reflection(Distribution d, double alpha, Vec3d wo) {
     const F a = F(alpha);
     const g::Vec3 o = ToGenerated(wo);
     DirectionStrategy s = d == Distribution::Beckmann
                               ? AETHER_DIRECTION(g, BeckmannReflection, o, a)
                               : AETHER_DIRECTION(g, GgxReflection, o, a);
-    return Named(s, Parameters("alpha", alpha) + " " + Parameters("cos_o", wo.z));
+    return Rejecting(Named(s, Parameters("alpha", alpha) + " " + Parameters("cos_o", wo.z)));
 }
 
 DirectionStrategy Refraction(Distribution d, double alpha, Vec3d wo, double eta) {
@@ -109,14 +114,19 @@ void RequireNormals(Distribution d, uint64_t seed) {
         AETHER_CHECK_PASSES(CheckFinite(Normals(d, alpha), Options(seed)));
 }
 
-void RequireReflection(Distribution d, double cosThetaO, uint64_t seed, bool failing) {
+// `failsInF32`: the case is tagged AETHER_MAYFAIL_IN_F32, and in f32 runs with a per-cell cap
+// of 5e4 instead of 2e7 (which can only add failures) so that its failing cells take seconds.
+void RequireReflection(Distribution d, double cosThetaO, uint64_t seed, bool failsInF32 = false) {
     const Vec3d wo = Incident(cosThetaO);
+    DirectionCheckOptions options = ReflectionOptions(seed);
+    if (failsInF32 && !kDouble)
+        options.integration.maxEvaluationsPerCell = 50'000;
     for (const double alpha : {0.01, 0.1, 0.5, 1.0})
-        RequireAll(Reflection(d, alpha, wo), failing ? FailingOptions(seed) : Options(seed),
-                   [=](Vec3d wi) {
-                       return ReflectionOnSphere(wo, wi,
-                                                 [=](Vec3d h) { return NormalPdf(d, h, alpha); });
-                   });
+        RequireAll(Reflection(d, alpha, wo), options, [=](Vec3d wi) {
+            return wi.z > 0
+                       ? ReflectionOnSphere(wo, wi, [=](Vec3d h) { return NormalPdf(d, h, alpha); })
+                       : 0.0;
+        });
 }
 
 void RequireFiniteAtExtremes(Distribution d) {
@@ -152,25 +162,27 @@ TEST_CASE("generated GGX normals") {
     RequireNormals(Distribution::GGX, 125);
 }
 
-// Reflections. Oblique incidence (samples below the horizon are kept: the language has no
-// rejection yet) fails chi-square and normalisation where the cells around x = -o hit the cap
-// (the density ~ 1 / |x + o| there), and sample pdf by ~1e-6 in f64 (pdf ~ 2e4 near x = -o).
+// Reflections, above the surface only (the strategies' require): below it, near x = -o, the
+// density of a kept reflection would grow like 1 / |x + o|, beyond any cell quadrature. f64
+// passes. f32 at oblique incidence fails at alpha = 0.01, the float conditioning of the sharp
+// lobe: Beckmann at cos theta_o = 0.5 has sample pdf off by 1.5e-5 and the inverse by 1.4e-5
+// (bounds 1e-5), and six cells at the peak exhaust the quadrature (integral 0.9951).
 TEST_CASE("generated Beckmann reflection, cos theta_o = 1") {
-    RequireReflection(Distribution::Beckmann, 1, 131, false);
+    RequireReflection(Distribution::Beckmann, 1, 131);
 }
-TEST_CASE("generated Beckmann reflection, cos theta_o = 0.5", "[!mayfail]") {
+TEST_CASE("generated Beckmann reflection, cos theta_o = 0.5", AETHER_MAYFAIL_IN_F32) {
     RequireReflection(Distribution::Beckmann, 0.5, 133, true);
 }
-TEST_CASE("generated Beckmann reflection, cos theta_o = 0.01", "[!mayfail]") {
+TEST_CASE("generated Beckmann reflection, cos theta_o = 0.01", AETHER_MAYFAIL_IN_F32) {
     RequireReflection(Distribution::Beckmann, 1e-2, 135, true);
 }
 TEST_CASE("generated GGX reflection, cos theta_o = 1") {
-    RequireReflection(Distribution::GGX, 1, 137, false);
+    RequireReflection(Distribution::GGX, 1, 137);
 }
-TEST_CASE("generated GGX reflection, cos theta_o = 0.5", "[!mayfail]") {
+TEST_CASE("generated GGX reflection, cos theta_o = 0.5", AETHER_MAYFAIL_IN_F32) {
     RequireReflection(Distribution::GGX, 0.5, 139, true);
 }
-TEST_CASE("generated GGX reflection, cos theta_o = 0.01", "[!mayfail]") {
+TEST_CASE("generated GGX reflection, cos theta_o = 0.01", AETHER_MAYFAIL_IN_F32) {
     RequireReflection(Distribution::GGX, 1e-2, 141, true);
 }
 
@@ -179,22 +191,27 @@ TEST_CASE("generated microfacet reflection is finite at grazing incidence and al
     RequireFiniteAtExtremes(Distribution::GGX);
 }
 
-// Oblique incidence (samples below the horizon are kept, as for the microfacet reflections):
-// at n = 1 chi-square and normalisation fail with the cells around x = -o at the cap and sample
-// pdf is off by 1.5e-7 in f64 (pdf ~ 6e3 near x = -o); in f32 the cells there integrate to NaN
-// and sample pdf (pdf(x) up to 12.6 x off), inverse and closed form fail at n = 1 and 100.
-// f32 at normal incidence: the closed form is off by 1.3e-4 in the tail (pdf 2.4e-12).
 // (cos theta_o, n): a lobe at normal incidence, a broad and a sharp one at oblique incidence;
-// the suite's time allows three (each costs ~3 s, the strategy's pdf being long).
-TEST_CASE("generated Blinn-Phong", "[!mayfail]") {
+// the suite's time allows three (each costs ~3 s, the strategy's pdf being long). f64 passes.
+// f32 fails at n = 100, oblique: two cells near the lobe's peak exhaust the quadrature (the
+// integral comes to 0.9955), sample pdf is off by 1.4e-5 and the inverse by 1.2e-5 (bounds
+// 1e-5), the conditioning of z = u^(1/101) in float; there the per-cell cap is 5e4 instead of
+// 2e7, which can only add failures, so that the failing cells take seconds, not minutes.
+TEST_CASE("generated Blinn-Phong", AETHER_MAYFAIL_IN_F32) {
     // The half vector from reference::Phong, the reflection's density as for the microfacets.
     for (const auto& [cosThetaO, n] : {std::pair{1.0, 8.0}, {0.5, 1.0}, {0.5, 100.0}}) {
         const Vec3d wo = Incident(cosThetaO);
         const g::Vec3 o = ToGenerated(wo);
-        DirectionStrategy s = Named(AETHER_DIRECTION(g, BlinnPhong, o, F(n)),
-                                    Parameters("n", n) + " " + Parameters("cos_o", cosThetaO));
-        RequireAll(s, FailingOptions(143), [wo, n](Vec3d x) {
-            return ReflectionOnSphere(wo, x, [n](Vec3d h) { return reference::Phong(h, n); });
+        DirectionStrategy s =
+            Rejecting(Named(AETHER_DIRECTION(g, BlinnPhong, o, F(n)),
+                            Parameters("n", n) + " " + Parameters("cos_o", cosThetaO)));
+        DirectionCheckOptions options = ReflectionOptions(143);
+        if (!kDouble)
+            options.integration.maxEvaluationsPerCell = 50'000;
+        RequireAll(s, options, [wo, n](Vec3d x) {
+            return x.z > 0
+                       ? ReflectionOnSphere(wo, x, [n](Vec3d h) { return reference::Phong(h, n); })
+                       : 0.0;
         });
     }
 }

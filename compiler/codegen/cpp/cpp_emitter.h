@@ -47,6 +47,7 @@ struct KernelBranch {
     symbolic::Expr output;
     std::vector<int> dimensions;
     symbolic::PdfForm form;
+    symbolic::Expr accepted; // its require(...)s in the engine's uniforms; null without
 };
 
 struct StrategyKernel {

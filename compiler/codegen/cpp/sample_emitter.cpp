@@ -57,14 +57,22 @@ std::string EmitSampleLeaf(const StrategyKernel& s, const KernelBranch& b, const
                + ", " + pdf + "};\n";
     } else {
         // Several preimages may reach x (the branches of a mixture overlap): the density at x
-        // is their sum, which only the pdf knows.
+        // is their sum, which only the pdf knows. A sample this branch rejects has density 0
+        // even where another branch's image reaches.
         std::string call = n.pdfFn + "(value";
         for (Expr p : s.parameters) {
             call += ", " + CppName(p->name());
         }
+        std::string rejected;
+        if (b.accepted) {
+            const Expr accepted = Prepare(scalars.Scalar(b.accepted));
+            emitter.CountUses(accepted);
+            rejected = indent + "if (!(" + emitter.Emit(accepted) + ")) {\n" + indent
+                       + "    return {value, 0};\n" + indent + "}\n";
+        }
         code = warps + emitter.Statements() + indent + "const " + n.out
-               + " value = " + Construct(s.OutputShape(), xs) + ";\n" + indent + "return {value, "
-               + call + ")};\n";
+               + " value = " + Construct(s.OutputShape(), xs) + ";\n" + rejected + indent
+               + "return {value, " + call + ")};\n";
     }
     temporaries = emitter.NextTemporary();
     return code;
