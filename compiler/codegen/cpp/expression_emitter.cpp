@@ -231,7 +231,8 @@ ExpressionEmitter::Text ExpressionEmitter::EmitUncached(Expr e) {
     case NodeKind::And:
         return binary(" && ", kAnd);
     case NodeKind::Or:
-        return binary(" || ", kOr);
+        // a || (b && c): the parentheses C++ does not need but -Wparentheses asks for.
+        return {At(e->operand(0), kAnd + 1) + " || " + At(e->operand(1), kAnd + 1), kOr};
     case NodeKind::Not:
         return {"!" + At(e->operand(0), kUnary), kUnary};
     case NodeKind::Wild:
