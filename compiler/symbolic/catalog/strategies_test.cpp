@@ -10,7 +10,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <map>
 
@@ -152,21 +151,17 @@ TEST_CASE("a refraction about a sampled half vector has the compact textbook den
     Expr x = ctx.Parameter("x", Shape::Vector(3));
     for (const char* name : {"beckmann_refraction", "ggx_refraction"}) {
         const Strategy& strategy = s.at(name);
-        const auto start = std::chrono::steady_clock::now();
         Result<Density> d = DeriveDensity(strategy.output, x);
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         REQUIRE(d);
         INFO(name << ": " << ToString(d->factor) << " * " << ToString(d->pointFactor) << ", "
-                  << OperationCount(DensityOf(*d)) << " operations, " << seconds << " s");
+                  << OperationCount(DensityOf(*d)) << " operations");
         CHECK(ToString(d->pointFactor)
               == "abs(dot(x, eta * wo + x)) / dot(eta * wo + x, eta * wo + x)^(3/2)");
         CHECK(d->measure == Measure::SolidAngle);
         // The normal's density (14 operations for Beckmann) plus the 8-operation conversion;
-        // the general Gram determinant took ~180.
+        // the general Gram determinant took ~180, so this also shows the fast path was taken
+        // (its time is bench_symbolic's to measure, not a test's).
         CHECK(OperationCount(DensityOf(*d)) <= 24);
-        // Milliseconds (the general path took 0.1 s); generous for a loaded test machine.
-        CHECK(seconds < 0.05);
     }
 }
 
