@@ -52,28 +52,22 @@ foreach(precision f32 f64)
     catch_discover_tests(stats-generated-${precision} TEST_PREFIX "stats ${precision}: ")
 endforeach()
 
-# Strategies with discrete choices, generated in both precisions.
-foreach(precision f32 f64)
-    aeth_add_library(aether_stats_choice_${precision}
-        SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/choice.aeth
-        PRECISION ${precision} NAMESPACE aeth::generated)
-    target_link_libraries(aether_stats_choice_${precision} PRIVATE aether_warnings)
-    add_executable(stats-choice-${precision} generated_choice_test.cpp)
-    target_link_libraries(stats-choice-${precision} PRIVATE aether_stats aether_catch_main
-        aether_warnings aether_stats_choice_${precision})
-    catch_discover_tests(stats-choice-${precision} TEST_PREFIX "stats ${precision}: ")
-endforeach()
+# aether_stats_generated(NAME TEST SOURCES...): the .aeth SOURCES generated in both precisions
+# (namespace aeth::generated) and the checks of TEST against each, as stats-NAME-<precision>.
+function(aether_stats_generated name test)
+    foreach(precision f32 f64)
+        aeth_add_library(aether_stats_${name}_${precision} SOURCES ${ARGN}
+            PRECISION ${precision} NAMESPACE aeth::generated)
+        target_link_libraries(aether_stats_${name}_${precision} PRIVATE aether_warnings)
+        add_executable(stats-${name}-${precision} ${test})
+        target_link_libraries(stats-${name}-${precision} PRIVATE aether_stats aether_catch_main
+            aether_warnings aether_stats_${name}_${precision})
+        catch_discover_tests(stats-${name}-${precision} TEST_PREFIX "stats ${precision}: ")
+    endforeach()
+endfunction()
 
-# The environment-map strategy and a strategy through a 1D table, through tables of the
-# runtime's, in both precisions.
-foreach(precision f32 f64)
-    aeth_add_library(aether_stats_table_${precision}
-        SOURCES ${PROJECT_SOURCE_DIR}/stdlib/sampling/environment.aeth
-            ${CMAKE_CURRENT_SOURCE_DIR}/tables.aeth
-        PRECISION ${precision} NAMESPACE aeth::generated)
-    target_link_libraries(aether_stats_table_${precision} PRIVATE aether_warnings)
-    add_executable(stats-table-${precision} generated_table_test.cpp)
-    target_link_libraries(stats-table-${precision} PRIVATE aether_stats aether_catch_main
-        aether_warnings aether_stats_table_${precision})
-    catch_discover_tests(stats-table-${precision} TEST_PREFIX "stats ${precision}: ")
-endforeach()
+# Strategies with discrete choices.
+aether_stats_generated(choice generated_choice_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/choice.aeth)
+# The environment-map strategy and a strategy through a 1D table, through the runtime's tables.
+aether_stats_generated(table generated_table_test.cpp
+    ${PROJECT_SOURCE_DIR}/stdlib/sampling/environment.aeth ${CMAKE_CURRENT_SOURCE_DIR}/tables.aeth)
