@@ -104,6 +104,10 @@ private:
             }
             return; // a negative power is 0 only where its own base is, checked there
         }
+        if (b->IsLiteral(Rational(0))) {
+            out.push_back(b); // 1 / 0 where a side of a select has no Jacobian (a point)
+            return;
+        }
         if (b->Is(NodeKind::Exp) || b->IsLiteral() || b->Is(NodeKind::Constant) || !varies_(b)
             || ranges_.IsPositive(b) || ranges_.IsNegative(b)) {
             return;

@@ -37,6 +37,45 @@ bool FactorsOut(const RuleInput& in) {
     return x->Is(NodeKind::Uniform);
 }
 
+// t == -c w^k for a literal c and k > 0 (w^1 being w), in the simplifier's forms: -w^k is
+// -1 * w^k, c w^k a product whose literal is its first factor.
+bool Cancels(Expr t, const Rational& c, Expr w, const Rational& k) {
+    const auto isPower = [&](Expr e) {
+        return k == Rational(1)
+                   ? e == w
+                   : e->Is(NodeKind::Pow) && e->operand(0) == w && e->operand(1)->IsLiteral(k);
+    };
+    if (c == Rational(-1) && isPower(t)) {
+        return true;
+    }
+    return t->Is(NodeKind::Mul) && t->arity() == 2 && t->operand(0)->IsLiteral(Negate(c))
+           && isPower(t->operand(1));
+}
+
+// c + (... - c w^k) / w^k -> (...) / w^k: the term that cancels c leaves before anything
+// rounds. tan^2 = 1 / cos^2 - 1 written 1 - |h|^2 / h_z^2 (a half vector's) loses every digit
+// near the pole in float, where -(h_x^2 + h_y^2) / h_z^2 keeps them.
+Expr CancelOverDenominator(const RuleInput& in) {
+    Expr sum = in[kY];
+    const Rational& k = in.Value(kC1);
+    if (!sum->Is(NodeKind::Add) || !k.IsInteger() || !k.IsNegative()) {
+        return Expr();
+    }
+    std::vector<Expr> rest;
+    bool removed = false;
+    for (Expr t : sum->operands()) {
+        if (!removed && Cancels(t, in.Value(kC0), in[kW], Negate(k))) {
+            removed = true;
+        } else {
+            rest.push_back(t);
+        }
+    }
+    if (!removed) {
+        return Expr();
+    }
+    return Add(std::move(rest)) * Pow(in[kW], in[kC1]);
+}
+
 bool BothVectors(const RuleInput& in) {
     return in[kX]->Is(NodeKind::MakeVector) && in[kY]->Is(NodeKind::MakeVector);
 }
@@ -88,6 +127,9 @@ const RuleTable& AddRules() {
         Rewrite("add-select", Select(p.cond, p.x, p.y) + Select(p.cond, p.z, p.w),
                 Select(p.cond, p.x + p.z, p.y + p.w), Exact),
         // Componentwise addition is what a vector sum evaluates to.
+        // Exact where w != 0 (there the left side is not finite).
+        Rewrite("add-cancel-over-denominator", p.c0 + p.y * Pow(p.w, p.c1), CancelOverDenominator,
+                Domain),
         Rewrite("add-vectors", p.x + p.y, AddComponents, Exact).When(BothVectors),
     };
     return table;

@@ -51,6 +51,16 @@ const RuleTable& MulRules() {
         // meets add-select: the same product on the side taken.
         Rewrite("mul-literal-select", p.c0 * Select(p.cond, p.x, p.y),
                 Select(p.cond, p.c0 * p.x, p.c0 * p.y), Exact),
+        // A factor moves into a select with a side 0 (a derivative of a piecewise map), so
+        // that terms on one condition meet add-select; x * 0 on the other side is 0 for finite x.
+        Rewrite(
+            "mul-into-zero-select", p.x * Select(p.cond, p.y, p.z),
+            [](const RuleInput& in) { return Select(in[kCond], in[kX] * in[kY], in[kX] * in[kZ]); },
+            Domain)
+            .When([](const RuleInput& in) {
+                return in[kX]->shape().IsScalar() && (IsZero(in[kY]) || IsZero(in[kZ]))
+                       && !in[kX]->Is(NodeKind::Select);
+            }),
         // Polar normalisation: hypot(x, y) cos(atan2(y, x)) = x, also at x = y = 0 (0 * 1).
         Rewrite("mul-polar-x",
                 Pow(Pow(p.x, p.Lit(2)) + Pow(p.y, p.Lit(2)), p.Lit(1, 2)) * Cos(Atan2(p.y, p.x)),

@@ -13,6 +13,9 @@ bool NonNegative(const RuleInput& in) {
 bool NonPositive(const RuleInput& in) {
     return in.ranges.Of(in[kX]).IsNonPositive();
 }
+bool BooleanX(const RuleInput& in) {
+    return in[kX]->shape().IsBool();
+}
 bool FirstBelow(const RuleInput& in) {
     return in.ranges.Of(in[kX]).hi <= in.ranges.Of(in[kY]).lo;
 }
@@ -29,6 +32,8 @@ Expr FoldAbs(const RuleInput& in) {
 
 const RuleTable& PiecewiseRules() {
     static Wilds p;
+    // x as a truth value (for the patterns' shapes; BooleanX checks what it matched).
+    static const Expr truth = p.ctx.Wild(kX, WildKind::Any, Shape::Bool());
     using enum FloatSafety;
     static const RuleTable table = {
         // abs and sign of what the range analysis proves the sign of: the same double.
@@ -62,6 +67,16 @@ const RuleTable& PiecewiseRules() {
                 Select(p.cond, p.x, p.z), Exact),
         Rewrite("select-prune-else", Select(p.cond, p.x, Select(p.cond, p.y, p.z)),
                 Select(p.cond, p.x, p.z), Exact),
+        // A select between truth values is a connective (a guard over pieces, some of which
+        // need no condition).
+        Rewrite(
+            "select-true-side", Select(p.cond, p.True(), truth),
+            [](const RuleInput& in) { return Or(in[kCond], in[kX]); }, Exact)
+            .When(BooleanX),
+        Rewrite(
+            "select-false-side", Select(p.cond, truth, p.False()),
+            [](const RuleInput& in) { return And(in[kCond], in[kX]); }, Exact)
+            .When(BooleanX),
         // Piecewise hoisting (see HoistSelect).
         Rewrite("hoist-select-abs-sign", p.x, HoistSelect, Exact),
     };

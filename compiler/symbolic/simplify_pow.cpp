@@ -2,6 +2,8 @@
 #include "symbolic/ops.h"
 #include "symbolic/rule.h"
 
+#include <algorithm>
+
 namespace aether::symbolic {
 namespace {
 
@@ -33,6 +35,24 @@ bool PowerDistributes(const RuleInput& in) {
            || (in.ranges.IsNonNegative(in[kX]) && in.ranges.IsNonNegative(in[kY]));
 }
 
+bool NegativeTerm(Expr t) {
+    if (t->Is(NodeKind::Mul) && t->arity() > 0) {
+        t = t->operand(0);
+    }
+    return t->IsLiteral() && t->value().IsNegative();
+}
+
+// A sum most of whose terms are negated: (-a - b)^2 is (a + b)^2, which then meets the other
+// spellings of the same square (a half vector's h_z^2 from h and from -h).
+bool MostlyNegated(const RuleInput& in) {
+    Expr x = in[kX];
+    if (!IsEvenInteger(in[kY]) || !x->Is(NodeKind::Add)) {
+        return false;
+    }
+    const auto negated = std::count_if(x->operands().begin(), x->operands().end(), NegativeTerm);
+    return 2 * negated > static_cast<std::ptrdiff_t>(x->arity());
+}
+
 } // namespace
 
 const RuleTable& PowRules() {
@@ -52,6 +72,8 @@ const RuleTable& PowRules() {
             .When([](const RuleInput& in) { return IsEvenInteger(in[kY]); }),
         Rewrite("pow-product", Pow(p.x * p.y, p.z), Pow(p.x, p.z) * Pow(p.y, p.z), Rounding)
             .When(PowerDistributes),
+        // (-x)^2k = x^2k for every double.
+        Rewrite("pow-even-negated", Pow(p.x, p.y), Pow(-p.x, p.y), Exact).When(MostlyNegated),
         // exp(x)^y = exp(xy), both positive.
         Rewrite("pow-exp", Pow(Exp(p.x), p.y), Exp(p.x * p.y), Rounding),
         // A shared condition: the same operations on the side taken.

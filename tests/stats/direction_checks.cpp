@@ -55,11 +55,60 @@ std::vector<Vec3d> CoveringDirections() {
     return points;
 }
 
+// Two unit tangents of the sphere at x.
+std::pair<Vec3d, Vec3d> Tangents(Vec3d x) {
+    const Vec3d a = Normalize(Cross(std::abs(x.x) < 0.9 ? Vec3d{1, 0, 0} : Vec3d{0, 1, 0}, x));
+    return {a, Cross(x, a)};
+}
+
+// Finite-difference step on the sphere and in the unit square: far below the width of the
+// sharpest lobe tested (alpha = 0.01), far above float rounding (~1e-7), so a difference
+// measures the slope to a few percent.
+constexpr double kDifferenceStep = 1e-4;
+
+// |grad log pdf| at x on the sphere: how far the density moves when x does. Each tangent
+// takes the smaller of the one-sided slopes, so a support boundary next to x (the density
+// dropping to 0 at a horizon) does not count as sensitivity.
+double LogPdfSlope(const DirectionStrategy& strategy, Vec3d x, double at) {
+    const auto [a, b] = Tangents(x);
+    double squared = 0;
+    for (Vec3d t : {a, b}) {
+        const double ahead = strategy.pdf(Normalize(x + kDifferenceStep * t));
+        const double behind = strategy.pdf(Normalize(x - kDifferenceStep * t));
+        const double slope =
+            std::min(std::abs(ahead - at), std::abs(at - behind)) / (kDifferenceStep * at);
+        squared += slope * slope;
+    }
+    return std::sqrt(squared);
+}
+
+// The least singular value of the sampler's Jacobian d x / d u at u (central differences;
+// one-sided where a neighbour is rejected): 1 / it is how far u moves per unit of x.
+double LeastSingularValue(const DirectionStrategy& strategy, Vec2d u, Vec3d x) {
+    Vec3d columns[2];
+    for (int k = 0; k < 2; ++k) {
+        const Vec2d step = k == 0 ? Vec2d{kDifferenceStep, 0} : Vec2d{0, kDifferenceStep};
+        std::optional<DirectionSample> ahead = strategy.sample(u + step);
+        std::optional<DirectionSample> behind = strategy.sample(u - step);
+        const Vec3d hi = ahead ? ahead->x : x, lo = behind ? behind->x : x;
+        const double width = ((ahead ? 1 : 0) + (behind ? 1 : 0)) * kDifferenceStep;
+        if (width == 0)
+            return 0;
+        columns[k] = (1 / width) * (hi - lo);
+    }
+    const double g00 = Dot(columns[0], columns[0]), g11 = Dot(columns[1], columns[1]);
+    const double g01 = Dot(columns[0], columns[1]);
+    const double half = (g00 - g11) / 2;
+    const double least = (g00 + g11) / 2 - std::sqrt(half * half + g01 * g01);
+    return std::sqrt(std::max(least, 0.0));
+}
+
 } // namespace
 
 DirectionCheckOptions DoublePrecision(DirectionCheckOptions options) {
     options.samplePdfTolerance = 1e-9;
     options.inverseTolerance = 1e-10;
+    options.pointRounding = 0x1p-51;
     return options;
 }
 
@@ -156,7 +205,7 @@ CheckResult CheckSamplePDF(const DirectionStrategy& strategy,
     r.threshold = options.samplePdfTolerance;
     PCG32 rng(options.seed + 1);
     double worst = 0;
-    int bad = 0;
+    int bad = 0, beyondTolerance = 0, exceeding = 0;
     for (int i = 0; i < 100'000; ++i) {
         Vec2d u = rng.Next2D();
         std::optional<DirectionSample> s = strategy.sample(u);
@@ -172,17 +221,22 @@ CheckResult CheckSamplePDF(const DirectionStrategy& strategy,
             continue;
         }
         double error = std::abs(s->pdf - at) / s->pdf;
-        if (error > worst) {
-            worst = error;
-            if (error > options.samplePdfTolerance && bad == 0)
-                r.message = Format("worst at u = (%.17g, %.17g): sampled %.17g, pdf(x) %.17g; ",
-                                   u.x, u.y, s->pdf, at);
-        }
+        worst = std::max(worst, error);
+        if (error <= options.samplePdfTolerance)
+            continue;
+        const double allowed =
+            options.samplePdfTolerance + options.pointRounding * LogPdfSlope(strategy, s->x, at);
+        if (error > allowed && exceeding++ == 0 && bad == 0)
+            r.message = Format("u = (%.17g, %.17g): sampled %.17g, pdf(x) %.17g, allowed %.3g "
+                               "with the rounding of x; ",
+                               u.x, u.y, s->pdf, at, allowed);
+        beyondTolerance += 1;
     }
     r.statistic = worst;
-    r.message +=
-        Format("worst relative difference %.3g, %.0f samples of invalid density", worst, bad);
-    r.passed = bad == 0 && worst <= options.samplePdfTolerance;
+    r.message += Format("worst relative difference %.3g, %.0f samples beyond the tolerance "
+                        "(%.0f beyond the rounding of x too), %.0f of invalid density",
+                        worst, beyondTolerance, exceeding, bad);
+    r.passed = bad == 0 && exceeding == 0;
     return r;
 }
 
@@ -207,7 +261,7 @@ CheckResult CheckInverse(const DirectionStrategy& strategy, const DirectionCheck
             {kFaceMargin + (1 - 2 * kFaceMargin) * v.x, kFaceMargin + (1 - 2 * kFaceMargin) * v.y});
     }
     double worst = 0;
-    int checked = 0, badPreimages = 0;
+    int checked = 0, badPreimages = 0, beyondTolerance = 0, exceeding = 0;
     for (Vec2d u : us) {
         std::optional<DirectionSample> s = strategy.sample(u);
         if (!s)
@@ -228,16 +282,22 @@ CheckResult CheckInverse(const DirectionStrategy& strategy, const DirectionCheck
             if (!back || Length(back->x - s->x) > kPreimageTolerance)
                 ++badPreimages;
         }
-        if (best > worst) {
-            worst = best;
-            if (best > options.inverseTolerance)
-                r.message = Format("worst at u = (%.17g, %.17g), %.0f preimages; ", u.x, u.y, k);
-        }
+        worst = std::max(worst, best);
+        if (best <= options.inverseTolerance)
+            continue;
+        beyondTolerance += 1;
+        const double allowed = options.inverseTolerance
+                               + options.pointRounding / LeastSingularValue(strategy, u, s->x);
+        if (best > allowed && exceeding++ == 0)
+            r.message = Format("u = (%.17g, %.17g), %.0f preimages: |u' - u| %.3g, allowed %.3g "
+                               "with the rounding of x; ",
+                               u.x, u.y, k, best, allowed);
     }
     r.statistic = worst;
-    r.message += Format("worst |u' - u| %.3g over %.0f samples, %.0f preimages not mapping back",
-                        worst, checked, badPreimages);
-    r.passed = checked > 0 && worst <= options.inverseTolerance && badPreimages == 0;
+    r.message += Format("worst |u' - u| %.3g over %.0f samples, %.0f beyond the tolerance (%.0f "
+                        "beyond the rounding of x too), %.0f preimages not mapping back",
+                        worst, checked, beyondTolerance, exceeding, badPreimages);
+    r.passed = checked > 0 && exceeding == 0 && badPreimages == 0;
     return r;
 }
 

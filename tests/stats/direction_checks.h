@@ -30,9 +30,20 @@ struct DirectionCheckOptions {
     double normalisationTolerance = 1e-3;
     // Reported pdf against pdf(x), relative: float strategies carry ~1e-7 relative error per
     // operation and a few dozen operations; 1e-5 allows that. Doubles: see DoublePrecision.
+    // Beyond the arithmetic, the returned x is the exact sample rounded (pointRounding): the
+    // sampler's density belongs to the exact point, pdf(x) to the rounded one, and no code can
+    // make them agree better than the density's sensitivity to moving x by that much (a sharp
+    // lobe's tail: |grad log pdf| ~ 300 per radian at alpha = 0.01, 2e-5 per float ulp). That
+    // propagated rounding is allowed on top of the tolerance, measured at each sample.
     double samplePdfTolerance = 1e-5;
-    // Round trip |u' - u| (max norm) for float strategies.
+    // Round trip |u' - u| (max norm) for float strategies, on top of the rounding of x
+    // propagated to u (pointRounding / the least singular value of the map's Jacobian): near
+    // a lobe's axis at alpha = 0.01 an ulp of x is 1e-5 of the azimuth u1. No inverse of the
+    // rounded point can do better; away from such points the allowance is negligible.
     double inverseTolerance = 1e-5;
+    // |x - exact sample| for a returned unit vector: half an ulp per component after a forward
+    // map of a few operations, taken as 4 ulps of float (DoublePrecision: of double).
+    double pointRounding = 0x1p-22;
     // Where the sampler may land; empty = the whole sphere. Outside it the pdf must be exactly 0.
     std::function<bool(Vec3d)> inSupport;
 };

@@ -1,4 +1,5 @@
-// printf-style formatting of up to four numbers, for the messages of CheckResult.
+// printf-style formatting of numbers (each passed as a double: "%.0f" for counts), for the
+// messages of CheckResult.
 #pragma once
 
 #include <cstdio>
@@ -6,9 +7,10 @@
 
 namespace aether::stats {
 
-inline std::string Format(const char* format, double a, double b = 0, double c = 0, double d = 0) {
-    char buffer[256];
-    std::snprintf(buffer, sizeof buffer, format, a, b, c, d);
+template <typename... Numbers>
+std::string Format(const char* format, Numbers... numbers) {
+    char buffer[512];
+    std::snprintf(buffer, sizeof buffer, format, static_cast<double>(numbers)...);
     return buffer;
 }
 

@@ -114,13 +114,9 @@ void RequireNormals(Distribution d, uint64_t seed) {
         AETHER_CHECK_PASSES(CheckFinite(Normals(d, alpha), Options(seed)));
 }
 
-// `failsInF32`: the case is tagged AETHER_MAYFAIL_IN_F32, and in f32 runs with a per-cell cap
-// of 5e4 instead of 2e7 (which can only add failures) so that its failing cells take seconds.
-void RequireReflection(Distribution d, double cosThetaO, uint64_t seed, bool failsInF32 = false) {
+void RequireReflection(Distribution d, double cosThetaO, uint64_t seed) {
     const Vec3d wo = Incident(cosThetaO);
     DirectionCheckOptions options = ReflectionOptions(seed);
-    if (failsInF32 && !kDouble)
-        options.integration.maxEvaluationsPerCell = 50'000;
     for (const double alpha : {0.01, 0.1, 0.5, 1.0})
         RequireAll(Reflection(d, alpha, wo), options, [=](Vec3d wi) {
             return wi.z > 0
@@ -164,26 +160,29 @@ TEST_CASE("generated GGX normals") {
 
 // Reflections, above the surface only (the strategies' require): below it, near x = -o, the
 // density of a kept reflection would grow like 1 / |x + o|, beyond any cell quadrature. f64
-// passes. f32 at oblique incidence fails at alpha = 0.01, the float conditioning of the sharp
-// lobe: Beckmann at cos theta_o = 0.5 has sample pdf off by 1.5e-5 and the inverse by 1.4e-5
-// (bounds 1e-5), and six cells at the peak exhaust the quadrature (integral 0.9951).
+// passes. f32 at grazing incidence (cos theta_o = 0.01) fails at alpha <= 0.1: the generated
+// float code loses digits that the f64 code of the same formulas keeps at the same float
+// points (compared directly: the sampled density is off by 4e-4 relative, the inverse by 1.2e-4
+// at alpha = 0.01 where the exact inverse of the rounded point is within 1.9e-5 of u), so the
+// sample pdf check sees 5e-4 (Beckmann 2.9e-4) and the inverse 6.7e-4 against allowances of
+// 1e-4 and 5.4e-4 with the rounding of x.
 TEST_CASE("generated Beckmann reflection, cos theta_o = 1") {
     RequireReflection(Distribution::Beckmann, 1, 131);
 }
-TEST_CASE("generated Beckmann reflection, cos theta_o = 0.5", AETHER_MAYFAIL_IN_F32) {
-    RequireReflection(Distribution::Beckmann, 0.5, 133, true);
+TEST_CASE("generated Beckmann reflection, cos theta_o = 0.5") {
+    RequireReflection(Distribution::Beckmann, 0.5, 133);
 }
 TEST_CASE("generated Beckmann reflection, cos theta_o = 0.01", AETHER_MAYFAIL_IN_F32) {
-    RequireReflection(Distribution::Beckmann, 1e-2, 135, true);
+    RequireReflection(Distribution::Beckmann, 1e-2, 135);
 }
 TEST_CASE("generated GGX reflection, cos theta_o = 1") {
     RequireReflection(Distribution::GGX, 1, 137);
 }
-TEST_CASE("generated GGX reflection, cos theta_o = 0.5", AETHER_MAYFAIL_IN_F32) {
-    RequireReflection(Distribution::GGX, 0.5, 139, true);
+TEST_CASE("generated GGX reflection, cos theta_o = 0.5") {
+    RequireReflection(Distribution::GGX, 0.5, 139);
 }
 TEST_CASE("generated GGX reflection, cos theta_o = 0.01", AETHER_MAYFAIL_IN_F32) {
-    RequireReflection(Distribution::GGX, 1e-2, 141, true);
+    RequireReflection(Distribution::GGX, 1e-2, 141);
 }
 
 TEST_CASE("generated microfacet reflection is finite at grazing incidence and alpha 1e-4") {
@@ -193,10 +192,9 @@ TEST_CASE("generated microfacet reflection is finite at grazing incidence and al
 
 // (cos theta_o, n): a lobe at normal incidence, a broad and a sharp one at oblique incidence;
 // the suite's time allows three (each costs ~3 s, the strategy's pdf being long). f64 passes.
-// f32 fails at n = 100, oblique: two cells near the lobe's peak exhaust the quadrature (the
-// integral comes to 0.9955), sample pdf is off by 1.4e-5 and the inverse by 1.2e-5 (bounds
-// 1e-5), the conditioning of z = u^(1/101) in float; there the per-cell cap is 5e4 instead of
-// 2e7, which can only add failures, so that the failing cells take seconds, not minutes.
+// f32 fails at n = 100, oblique, by a small margin: sample pdf off by 1.4e-5 (allowed 1.04e-5
+// with the rounding of x) and the inverse by 1.2e-5 (allowed 1.09e-5), the conditioning of
+// z = u^(1/101) in float.
 TEST_CASE("generated Blinn-Phong", AETHER_MAYFAIL_IN_F32) {
     // The half vector from reference::Phong, the reflection's density as for the microfacets.
     for (const auto& [cosThetaO, n] : {std::pair{1.0, 8.0}, {0.5, 1.0}, {0.5, 100.0}}) {
@@ -206,8 +204,6 @@ TEST_CASE("generated Blinn-Phong", AETHER_MAYFAIL_IN_F32) {
             Rejecting(Named(AETHER_DIRECTION(g, BlinnPhong, o, F(n)),
                             Parameters("n", n) + " " + Parameters("cos_o", cosThetaO)));
         DirectionCheckOptions options = ReflectionOptions(143);
-        if (!kDouble)
-            options.integration.maxEvaluationsPerCell = 50'000;
         RequireAll(s, options, [wo, n](Vec3d x) {
             return x.z > 0
                        ? ReflectionOnSphere(wo, x, [n](Vec3d h) { return reference::Phong(h, n); })

@@ -84,19 +84,17 @@ TEST_CASE("generated uniform triangle") {
     AETHER_CHECK_PASSES(CheckClosedForm(s, UnitTriangleRegion(), closed, o));
 }
 
-// f32: sample pdf fails (worst relative difference 6.2e-4): the vertical branch's density is a
-// long Jacobian form, not 1 / pi, and loses ~1e-5 to 1e-4 near the centre; within the slack of
-// the side check (1e-6 relative) of a diagonal |a| = |b| both branches count (pdf(x) twice the
-// sampled pdf); and the sample at the centre has density 0.
-TEST_CASE("generated concentric disk", AETHER_MAYFAIL_IN_F32) {
+// Both branches' densities are 1 / pi. Two measure-zero sets remain special: on a diagonal
+// |a| = |b| within the slack of the side check (1e-6 relative) both branches count, and the
+// centre (a = b = 0, where the map has no Jacobian) has density 0, as any sample there would.
+TEST_CASE("generated concentric disk") {
     static_assert(g::kConcentricDiskMaxPreimages <= kPreimageCapacity);
     const auto closed = [](Vec2d p) {
         return p.x * p.x + p.y * p.y <= 1 ? 1 / std::numbers::pi : 0;
     };
     PlanarCheckOptions o = PlanarOptions(115);
     // The density is 1 / pi on the disk and the cells are clipped to it, so depth 10 integrates
-    // every cell of a correct density exactly (at the default 18 the f32 cells that fail take a
-    // minute and a half).
+    // every cell of a correct density exactly.
     o.simpson.maxDepth = 10;
     RequireAll(AETHER_PLANAR(g, ConcentricDisk), UnitDiskRegion(), o, closed);
 }

@@ -1,5 +1,6 @@
 #include "quadrature.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace aether::stats {
@@ -24,7 +25,8 @@ struct Simpson {
         double delta = left + right - whole;
         // 15 = 2^4 - 1: Richardson's estimate of the error of the refined sum for a rule of
         // order 4.
-        bool converged = std::abs(delta) <= 15 * eps;
+        bool converged =
+            std::abs(delta) <= 15 * std::max(eps, options.relTolerance * std::abs(left + right));
         if (depth >= options.maxDepth || budget.Exhausted()
             || (depth >= options.minDepth && converged))
             return left + right + delta / 15;

@@ -13,6 +13,14 @@ struct SimpsonOptions {
     // integrated to 1e-9 so that with 10^6 samples an expected count is off by at most 10^-3,
     // far below the Poisson noise (>= sqrt(5)) of any cell the chi-square test keeps.
     double absTolerance = 1e-9;
+    // Error allowed on each interval relative to its integral, whichever bound is larger. A
+    // density computed in float carries rounding of ~1e-7 of its value (more where a sharp lobe
+    // amplifies it); beneath that Simpson's error estimate measures the rounding, not the rule,
+    // and bisection never converges (the budget runs out and intervals not yet refined are taken
+    // as they stand). 1e-6 of each interval bounds the relative error of a sum of them (the
+    // integrands are non-negative) by 1e-6: an expected count N is off by 1e-6 N, far below its
+    // Poisson noise sqrt(N) for any N < 10^12.
+    double relTolerance = 1e-6;
     // Each interval is split at least this often, so a lobe narrower than a cell but wider than
     // 1/2^minDepth of it is seen before the error estimate is trusted.
     int minDepth = 3;
