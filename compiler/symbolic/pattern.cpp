@@ -4,19 +4,17 @@
 #include "symbolic/mutator.h"
 #include "symbolic/ops.h"
 
-#include <algorithm>
+#include <cstdint>
 #include <utility>
 
 namespace aether::symbolic {
 namespace {
 
-using Accept = std::function<bool(PatternBindings&)>;
-
 bool SameLeaf(Expr p, Expr e) {
     return p->kind() == e->kind() && p->shape() == e->shape() && p->payload() == e->payload();
 }
 
-bool BindWild(Expr p, Expr e, PatternBindings& b, const Accept& accept) {
+bool BindWild(Expr p, Expr e, PatternBindings& b, MatchAccept accept) {
     if (p->payload().wild == WildKind::Literal && !(e->IsLiteral() && e->shape().IsScalar())) {
         return false;
     }
@@ -33,7 +31,7 @@ bool BindWild(Expr p, Expr e, PatternBindings& b, const Accept& accept) {
 }
 
 bool MatchSeq(std::span<const Expr> ps, std::span<const Expr> es, std::size_t i, PatternBindings& b,
-              const Accept& accept) {
+              MatchAccept accept) {
     if (i == ps.size()) {
         return accept(b);
     }
@@ -41,36 +39,58 @@ bool MatchSeq(std::span<const Expr> ps, std::span<const Expr> es, std::size_t i,
                  [&](PatternBindings& b2) { return MatchSeq(ps, es, i + 1, b2, accept); });
 }
 
+// Which of an expression's operands a partial match has taken: a bit set, held inline for
+// sums and products of up to 64 operands (matching runs for every rule at every such node, so
+// it should not allocate).
+class TakenOperands {
+public:
+    explicit TakenOperands(std::size_t n) : far_(n > 64 ? (n + 63) / 64 : 0) {}
+
+    bool operator[](std::size_t j) const {
+        return ((far_.empty() ? near_ : far_[j / 64]) >> (j % 64)) & 1;
+    }
+    void Flip(std::size_t j) {
+        (far_.empty() ? near_ : far_[j / 64]) ^= std::uint64_t{1} << (j % 64);
+    }
+
+private:
+    std::uint64_t near_ = 0;
+    std::vector<std::uint64_t> far_;
+};
+
 // Matches the commutative operands `ps` against a subset of `es` (marked in `used`).
 class CommutativeMatcher {
 public:
     CommutativeMatcher(NodeKind kind, std::span<const Expr> ps, std::span<const Expr> es, bool top)
-        : kind_(kind), es_(es), used_(es.size(), false), top_(top) {
-        for (Expr p : ps) {
-            if (!top && !absorber_ && p->Is(NodeKind::Wild) && p->payload().wild == WildKind::Any
+        : kind_(kind), ps_(ps), es_(es), used_(es.size()), top_(top) {
+        for (std::size_t i = 0; i < ps.size() && !top; ++i) {
+            if (ps[i]->Is(NodeKind::Wild) && ps[i]->payload().wild == WildKind::Any
                 && ps.size() < es.size()) {
-                absorber_ = p;
-            } else {
-                fixed_.push_back(p);
+                absorber_ = i;
+                break;
             }
         }
     }
 
-    bool Run(PatternBindings& b, const Accept& accept) { return Assign(0, b, accept); }
+    bool Run(PatternBindings& b, MatchAccept accept) { return Assign(0, b, accept); }
 
 private:
-    bool Assign(std::size_t k, PatternBindings& b, const Accept& accept) {
-        if (k == fixed_.size()) {
+    // The pattern operands other than the absorber are matched one to one, in order.
+    bool Assign(std::size_t i, PatternBindings& b, MatchAccept accept) {
+        if (i == absorber_) {
+            ++i;
+        }
+        if (i == ps_.size()) {
             return Finish(b, accept);
         }
         for (std::size_t j = 0; j < es_.size(); ++j) {
             if (used_[j]) {
                 continue;
             }
-            used_[j] = true;
-            const bool ok = Match(fixed_[k], es_[j], b, false,
-                                  [&](PatternBindings& b2) { return Assign(k + 1, b2, accept); });
-            used_[j] = false;
+            used_.Flip(j);
+            const bool ok = Match(ps_[i], es_[j], b, false,
+                                  [&](PatternBindings& b2) { return Assign(i + 1, b2, accept); });
+            used_.Flip(j);
             if (ok) {
                 return true;
             }
@@ -78,50 +98,72 @@ private:
         return false;
     }
 
-    bool Finish(PatternBindings& b, const Accept& accept) {
-        std::vector<Expr> left;
+    void Left(std::vector<Expr>& left) const {
+        left.clear();
         for (std::size_t j = 0; j < es_.size(); ++j) {
             if (!used_[j]) {
                 left.push_back(es_[j]);
             }
         }
-        if (absorber_) {
-            if (left.empty()) {
+    }
+
+    // Whether the operands left over are exactly `ops`, in order.
+    bool LeftAre(std::span<const Expr> ops) const {
+        std::size_t k = 0;
+        for (std::size_t j = 0; j < es_.size(); ++j) {
+            if (!used_[j] && (k == ops.size() || es_[j] != ops[k++])) {
                 return false;
             }
+        }
+        return k == ops.size();
+    }
+
+    bool Finish(PatternBindings& b, MatchAccept accept) {
+        const bool absorbing = absorber_ < ps_.size();
+        const std::size_t leftCount = es_.size() - (ps_.size() - (absorbing ? 1 : 0));
+        if (absorbing) {
+            if (leftCount == 0) {
+                return false;
+            }
+            Expr absorber = ps_[absorber_];
             // Compare with an existing binding without building the rest (the hot path of
             // like-term rules over long sums): both sides are in canonical order.
-            if (Expr bound = b.wild[static_cast<std::size_t>(absorber_->index())]) {
-                const bool same = bound->Is(kind_) ? std::ranges::equal(bound->operands(), left)
-                                                   : left.size() == 1 && left.front() == bound;
+            if (Expr bound = b.wild[static_cast<std::size_t>(absorber->index())]) {
+                const bool same = bound->Is(kind_) ? LeftAre(bound->operands())
+                                                   : leftCount == 1 && LeftAre({&bound, 1});
                 return same && accept(b);
             }
-            Expr rest =
-                left.size() == 1 ? left.front() : (kind_ == NodeKind::Add ? Add(left) : Mul(left));
-            return BindWild(absorber_, rest, b, accept);
+            Left(rest_);
+            Expr rest = rest_.size() == 1 ? rest_.front()
+                                          : (kind_ == NodeKind::Add ? Add(rest_) : Mul(rest_));
+            return BindWild(absorber, rest, b, accept);
         }
-        if (!left.empty() && !top_) {
+        if (leftCount > 0 && !top_) {
             return false;
         }
-        std::vector<Expr> saved = std::exchange(b.rest, left);
+        // A rule's predicate rejects most candidates: each candidate's rest is built in the
+        // matcher's one vector.
+        std::vector<Expr> saved = std::exchange(b.rest, std::move(rest_));
+        Left(b.rest);
         if (accept(b)) {
             return true;
         }
-        b.rest = std::move(saved);
+        rest_ = std::exchange(b.rest, std::move(saved));
         return false;
     }
 
     NodeKind kind_;
+    std::span<const Expr> ps_;
     std::span<const Expr> es_;
-    std::vector<bool> used_;
+    TakenOperands used_;
     bool top_;
-    Expr absorber_;
-    std::vector<Expr> fixed_;
+    std::size_t absorber_ = static_cast<std::size_t>(-1); // index into ps_, or none
+    std::vector<Expr> rest_;                              // scratch for the operands left over
 };
 
 } // namespace
 
-bool Match(Expr p, Expr e, PatternBindings& b, bool top, const Accept& accept) {
+bool Match(Expr p, Expr e, PatternBindings& b, bool top, MatchAccept accept) {
     if (p->Is(NodeKind::Wild)) {
         return BindWild(p, e, b, accept);
     }

@@ -10,7 +10,9 @@
 #include "symbolic/expr.h"
 
 #include <array>
-#include <functional>
+#include <concepts>
+#include <memory>
+#include <type_traits>
 #include <vector>
 
 namespace aether::symbolic {
@@ -22,10 +24,30 @@ struct PatternBindings {
     std::vector<Expr> rest; // operands of a top-level sum or product outside the match
 };
 
+// What Match calls with each way a pattern matches: a non-owning reference to a callable, valid
+// while the callable lives. Matching nests one callback per pattern operand, and std::function
+// would allocate for most of those closures.
+class MatchAccept {
+public:
+    template <typename F>
+        requires(!std::same_as<std::remove_cvref_t<F>, MatchAccept>
+                 && std::is_invocable_r_v<bool, F&, PatternBindings&>)
+    MatchAccept(F&& f)
+        : callable_(const_cast<void*>(static_cast<const void*>(std::addressof(f)))),
+          call_([](void* c, PatternBindings& b) -> bool {
+              return (*static_cast<std::remove_reference_t<F>*>(c))(b);
+          }) {}
+
+    bool operator()(PatternBindings& b) const { return call_(callable_, b); }
+
+private:
+    void* callable_;
+    bool (*call_)(void*, PatternBindings&);
+};
+
 // Calls `accept` with each way `pattern` matches `e` until it returns true; returns whether one
 // was accepted. With `top`, a sum or product pattern may match part of e's operands.
-bool Match(Expr pattern, Expr e, PatternBindings& b, bool top,
-           const std::function<bool(PatternBindings&)>& accept);
+bool Match(Expr pattern, Expr e, PatternBindings& b, bool top, MatchAccept accept);
 
 // The pattern with its variables replaced by their bindings, built in `ctx`.
 Expr Instantiate(Context& ctx, Expr pattern, const PatternBindings& b);
