@@ -3,9 +3,11 @@
 #include "symbolic/context.h"
 
 #include <cmath>
+#include <memory_resource>
 #include <numbers>
 #include <stdexcept>
 #include <type_traits>
+#include <unordered_map>
 
 namespace aether::symbolic {
 namespace {
@@ -220,7 +222,10 @@ private:
     }
 
     const Bindings& bindings_;
-    std::unordered_map<const Node*, Val> memo_;
+    // An evaluation is short-lived and its memo only grows (the density checks evaluate every
+    // guard at dozens of points), so the memo's nodes come from one arena freed at the end.
+    std::pmr::monotonic_buffer_resource arena_;
+    std::pmr::unordered_map<const Node*, Val> memo_{&arena_};
 };
 
 } // namespace

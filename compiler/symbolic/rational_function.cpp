@@ -81,11 +81,13 @@ Monomial Times(const Monomial& a, const Monomial& b, const Rational& power = 1) 
     return r;
 }
 
-void AddTerm(Polynomial& p, const Monomial& m, const Rational& c) {
+// M is Monomial, const or not: a temporary monomial is moved into p.
+template <typename M>
+void AddTerm(Polynomial& p, M&& m, const Rational& c) {
     if (c.IsZero()) {
         return;
     }
-    auto [it, inserted] = p.try_emplace(m, c);
+    auto [it, inserted] = p.try_emplace(std::forward<M>(m), c);
     if (!inserted) {
         it->second = Checked(Add(it->second, c));
         if (it->second.IsZero()) {
@@ -99,15 +101,19 @@ void AddTerm(Polynomial& p, const Monomial& m, const Rational& c) {
 
 Polynomial Constant(const Rational& c) {
     Polynomial p;
-    AddTerm(p, {}, c);
+    AddTerm(p, Monomial{}, c);
     return p;
+}
+
+void AddTo(Polynomial& r, const Polynomial& b) {
+    for (const auto& [m, c] : b) {
+        AddTerm(r, m, c);
+    }
 }
 
 Polynomial Plus(const Polynomial& a, const Polynomial& b) {
     Polynomial r = a;
-    for (const auto& [m, c] : b) {
-        AddTerm(r, m, c);
-    }
+    AddTo(r, b);
     return r;
 }
 
@@ -145,13 +151,14 @@ class Normaliser {
 public:
     explicit Normaliser(Context& ctx) : ctx_(ctx) {}
 
-    Fraction Convert(Expr e) {
+    // The reference stays valid: the memo's elements never move. (Converting e's parts never
+    // converts e itself, which would recurse without end.)
+    const Fraction& Convert(Expr e) {
         if (auto it = memo_.find(e.get()); it != memo_.end()) {
             return it->second;
         }
         Fraction f = Settle(Compute(e));
-        memo_.emplace(e.get(), f);
-        return f;
+        return memo_.emplace(e.get(), std::move(f)).first->second;
     }
 
     Expr ToExpr(const Fraction& f) {
@@ -175,7 +182,7 @@ private:
     Fraction Atom(Expr e, const Rational& exponent = 1) {
         Fraction f;
         f.num = Polynomial{};
-        AddTerm(f.num, {{e, exponent}}, 1);
+        AddTerm(f.num, Monomial{{e, exponent}}, 1);
         return f;
     }
 
@@ -200,14 +207,14 @@ private:
         case NodeKind::Add: {
             Fraction sum;
             for (Expr t : e->operands()) {
-                const Fraction f = Convert(t);
+                const Fraction& f = Convert(t);
                 if (sum.den == f.den) {
-                    sum.num = Plus(sum.num, f.num);
+                    AddTo(sum.num, f.num);
                 } else {
                     sum.num = Plus(Times(sum.num, f.den), Times(f.num, sum.den));
                     sum.den = Times(sum.den, f.den);
                 }
-                sum = Settle(sum);
+                sum = Settle(std::move(sum));
             }
             return sum;
         }
@@ -215,10 +222,10 @@ private:
             Fraction product;
             product.num = Constant(1);
             for (Expr x : e->operands()) {
-                const Fraction f = Convert(x);
+                const Fraction& f = Convert(x);
                 product.num = Times(product.num, f.num);
                 product.den = Times(product.den, f.den);
-                product = Settle(product);
+                product = Settle(std::move(product));
             }
             return product;
         }
@@ -237,7 +244,7 @@ private:
             return Atom(NormaliseOperands(e));
         }
         const Rational r = exponent->value();
-        const Fraction base = Convert(e->operand(0));
+        const Fraction& base = Convert(e->operand(0));
         if (r.IsInteger() && std::abs(r.num()) <= 8) {
             Fraction f;
             const std::int64_t k = std::abs(r.num());
@@ -419,7 +426,7 @@ private:
             Monomial rest;
             for (const auto& [b, e] : m) {
                 if (b->Is(NodeKind::Add) && e.IsInteger() && e.num() > 0 && e.num() <= 8) {
-                    const Fraction inner = Convert(b);
+                    const Fraction& inner = Convert(b);
                     if (IsOne(inner.den)) {
                         term = Times(term, Power(inner.num, e.num()));
                         continue;
