@@ -53,8 +53,8 @@ TEST_CASE("patterns match sums and products modulo commutativity", "[symbolic]")
     Expr u = ctx.Uniform(0);
     // x + x inside a + u + a: matched, with u left over.
     PatternBindings bind;
-    CHECK(
-        Match(x + x, a + u + a, bind, true, [](PatternBindings& m) { return m.rest.size() == 1; }));
+    CHECK(Match(x + x, a + u + a, bind, true,
+                [](PatternBindings& m) { return m.Rest().size() == 1; }));
     CHECK(bind.wild[0] == a);
     // c * x absorbs the other factors into x when nested.
     PatternBindings nested;

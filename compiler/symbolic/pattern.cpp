@@ -58,6 +58,8 @@ private:
     std::vector<std::uint64_t> far_;
 };
 
+} // namespace
+
 // Matches the commutative operands `ps` against a subset of `es` (marked in `used`).
 class CommutativeMatcher {
 public:
@@ -73,6 +75,13 @@ public:
     }
 
     bool Run(PatternBindings& b, MatchAccept accept) { return Assign(0, b, accept); }
+
+    // The operands not taken by the match being accepted.
+    std::vector<Expr> Left() const {
+        std::vector<Expr> left;
+        Left(left);
+        return left;
+    }
 
 private:
     // The pattern operands other than the absorber are matched one to one, in order.
@@ -141,15 +150,10 @@ private:
         if (leftCount > 0 && !top_) {
             return false;
         }
-        // A rule's predicate rejects most candidates: each candidate's rest is built in the
-        // matcher's one vector.
-        std::vector<Expr> saved = std::exchange(b.rest, std::move(rest_));
-        Left(b.rest);
-        if (accept(b)) {
-            return true;
-        }
-        rest_ = std::exchange(b.rest, std::move(saved));
-        return false;
+        const CommutativeMatcher* saved = std::exchange(b.top, leftCount > 0 ? this : nullptr);
+        const bool accepted = accept(b);
+        b.top = saved;
+        return accepted;
     }
 
     NodeKind kind_;
@@ -158,10 +162,12 @@ private:
     TakenOperands used_;
     bool top_;
     std::size_t absorber_ = static_cast<std::size_t>(-1); // index into ps_, or none
-    std::vector<Expr> rest_;                              // scratch for the operands left over
+    std::vector<Expr> rest_;                              // scratch for an absorber's operands
 };
 
-} // namespace
+std::vector<Expr> PatternBindings::Rest() const {
+    return top ? top->Left() : std::vector<Expr>();
+}
 
 bool Match(Expr p, Expr e, PatternBindings& b, bool top, MatchAccept accept) {
     if (p->Is(NodeKind::Wild)) {

@@ -19,9 +19,16 @@ namespace aether::symbolic {
 
 constexpr int kMaxWilds = 9;
 
+class CommutativeMatcher;
+
 struct PatternBindings {
     std::array<Expr, kMaxWilds> wild;
-    std::vector<Expr> rest; // operands of a top-level sum or product outside the match
+    // The operands of a top-level sum or product outside the match, in canonical order, while
+    // the acceptor runs. Built only when asked for: a rule's predicate rejects most matches
+    // without them, and building them for each match of a long sum is quadratic.
+    std::vector<Expr> Rest() const;
+
+    const CommutativeMatcher* top = nullptr; // the top-level matcher that has them, if any
 };
 
 // What Match calls with each way a pattern matches: a non-owning reference to a callable, valid

@@ -68,8 +68,7 @@ private:
                 if (!replacement) {
                     return false;
                 }
-                if (!bound.rest.empty()) {
-                    std::vector<Expr> all = bound.rest;
+                if (std::vector<Expr> all = bound.Rest(); !all.empty()) {
                     all.push_back(replacement);
                     replacement = e->Is(NodeKind::Add) ? Add(all) : Mul(all);
                 }
