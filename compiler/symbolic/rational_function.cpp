@@ -8,6 +8,7 @@
 #include "symbolic/range.h"
 #include "symbolic/simplify.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <initializer_list>
 #include <map>
@@ -328,8 +329,8 @@ private:
             return Fraction{};
         }
         ClearNegativeExponents(f);
-        f.num = ExpandSums(f.num);
-        f.den = ExpandSums(f.den);
+        ExpandSums(f.num);
+        ExpandSums(f.den);
         CancelMonomial(f);
         ExactQuotient(f);
         // A monic denominator, negated if that makes it provably non-negative (the sign then
@@ -365,26 +366,27 @@ private:
     static Monomial Content(const Fraction& f) { return Content({&f.num, &f.den}); }
 
     static Monomial Content(std::initializer_list<const Polynomial*> polynomials) {
-        std::map<Expr, Rational, decltype(&CanonicalLess)> lowest(&CanonicalLess);
-        std::map<Expr, int, decltype(&CanonicalLess)> count(&CanonicalLess);
+        // base -> its lowest exponent and the number of terms it occurs in
+        std::map<Expr, std::pair<Rational, std::size_t>, decltype(&CanonicalLess)> lowest(
+            &CanonicalLess);
         std::size_t terms = 0;
         for (const Polynomial* p : polynomials) {
             for (const auto& [m, c] : *p) {
                 ++terms;
                 for (const auto& [b, e] : m) {
-                    auto [it, inserted] = lowest.try_emplace(b, e);
-                    if (!inserted && e < it->second) {
-                        it->second = e;
+                    auto [it, inserted] = lowest.try_emplace(b, e, 0);
+                    if (!inserted && e < it->second.first) {
+                        it->second.first = e;
                     }
-                    ++count[b];
+                    ++it->second.second;
                 }
             }
         }
         Monomial g;
-        for (const auto& [b, e] : lowest) {
+        for (const auto& [b, entry] : lowest) {
+            const auto& [e, count] = entry;
             // A base missing from some term has exponent 0 there.
-            const Rational low =
-                static_cast<std::size_t>(count[b]) == terms ? e : std::min(e, Rational(0));
+            const Rational low = count == terms ? e : std::min(e, Rational(0));
             if (!low.IsZero()) {
                 g.emplace_back(b, low);
             }
@@ -418,21 +420,35 @@ private:
         }
     }
 
-    // Sums raised to a positive integer power inside a term are multiplied out.
-    Polynomial ExpandSums(const Polynomial& p) {
+    // A base that ExpandSums multiplies out.
+    bool Expands(Expr b, const Rational& e) {
+        return b->Is(NodeKind::Add) && e.IsInteger() && e.num() > 0 && e.num() <= 8
+               && IsOne(Convert(b).den);
+    }
+
+    // Sums raised to a positive integer power inside a term are multiplied out. Most
+    // polynomials have none, and are left as they are.
+    void ExpandSums(Polynomial& p) {
+        const bool any = std::ranges::any_of(p, [&](const auto& term) {
+            return std::ranges::any_of(term.first,
+                                       [&](const auto& f) { return Expands(f.first, f.second); });
+        });
+        if (any) {
+            p = Expanded(p);
+        }
+    }
+
+    Polynomial Expanded(const Polynomial& p) {
         Polynomial r;
         for (const auto& [m, c] : p) {
             Polynomial term = Constant(c);
             Monomial rest;
             for (const auto& [b, e] : m) {
-                if (b->Is(NodeKind::Add) && e.IsInteger() && e.num() > 0 && e.num() <= 8) {
-                    const Fraction& inner = Convert(b);
-                    if (IsOne(inner.den)) {
-                        term = Times(term, Power(inner.num, e.num()));
-                        continue;
-                    }
+                if (Expands(b, e)) {
+                    term = Times(term, Power(Convert(b).num, e.num()));
+                } else {
+                    rest.emplace_back(b, e);
                 }
-                rest.emplace_back(b, e);
             }
             for (const auto& [mt, ct] : term) {
                 AddTerm(r, Times(mt, rest), ct);
@@ -463,6 +479,9 @@ private:
     // If the denominator's non-monomial part divides the numerator's exactly (or the other way
     // round), divide.
     void ExactQuotient(Fraction& f) {
+        if (f.den.size() <= 1) {
+            return; // a monomial denominator: its non-monomial part is 1
+        }
         auto [gn, pn] = SplitContent(f.num);
         auto [gd, pd] = SplitContent(f.den);
         if (pd.size() > 1) {
