@@ -8,6 +8,7 @@
 #include "symbolic/range.h"
 #include "symbolic/simplify.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <initializer_list>
 #include <map>
@@ -81,11 +82,13 @@ Monomial Times(const Monomial& a, const Monomial& b, const Rational& power = 1) 
     return r;
 }
 
-void AddTerm(Polynomial& p, const Monomial& m, const Rational& c) {
+// M is Monomial, const or not: a temporary monomial is moved into p.
+template <typename M>
+void AddTerm(Polynomial& p, M&& m, const Rational& c) {
     if (c.IsZero()) {
         return;
     }
-    auto [it, inserted] = p.try_emplace(m, c);
+    auto [it, inserted] = p.try_emplace(std::forward<M>(m), c);
     if (!inserted) {
         it->second = Checked(Add(it->second, c));
         if (it->second.IsZero()) {
@@ -99,15 +102,19 @@ void AddTerm(Polynomial& p, const Monomial& m, const Rational& c) {
 
 Polynomial Constant(const Rational& c) {
     Polynomial p;
-    AddTerm(p, {}, c);
+    AddTerm(p, Monomial{}, c);
     return p;
+}
+
+void AddTo(Polynomial& r, const Polynomial& b) {
+    for (const auto& [m, c] : b) {
+        AddTerm(r, m, c);
+    }
 }
 
 Polynomial Plus(const Polynomial& a, const Polynomial& b) {
     Polynomial r = a;
-    for (const auto& [m, c] : b) {
-        AddTerm(r, m, c);
-    }
+    AddTo(r, b);
     return r;
 }
 
@@ -145,13 +152,14 @@ class Normaliser {
 public:
     explicit Normaliser(Context& ctx) : ctx_(ctx) {}
 
-    Fraction Convert(Expr e) {
+    // The reference stays valid: the memo's elements never move. (Converting e's parts never
+    // converts e itself, which would recurse without end.)
+    const Fraction& Convert(Expr e) {
         if (auto it = memo_.find(e.get()); it != memo_.end()) {
             return it->second;
         }
         Fraction f = Settle(Compute(e));
-        memo_.emplace(e.get(), f);
-        return f;
+        return memo_.emplace(e.get(), std::move(f)).first->second;
     }
 
     Expr ToExpr(const Fraction& f) {
@@ -175,7 +183,7 @@ private:
     Fraction Atom(Expr e, const Rational& exponent = 1) {
         Fraction f;
         f.num = Polynomial{};
-        AddTerm(f.num, {{e, exponent}}, 1);
+        AddTerm(f.num, Monomial{{e, exponent}}, 1);
         return f;
     }
 
@@ -200,14 +208,14 @@ private:
         case NodeKind::Add: {
             Fraction sum;
             for (Expr t : e->operands()) {
-                const Fraction f = Convert(t);
+                const Fraction& f = Convert(t);
                 if (sum.den == f.den) {
-                    sum.num = Plus(sum.num, f.num);
+                    AddTo(sum.num, f.num);
                 } else {
                     sum.num = Plus(Times(sum.num, f.den), Times(f.num, sum.den));
                     sum.den = Times(sum.den, f.den);
                 }
-                sum = Settle(sum);
+                sum = Settle(std::move(sum));
             }
             return sum;
         }
@@ -215,10 +223,10 @@ private:
             Fraction product;
             product.num = Constant(1);
             for (Expr x : e->operands()) {
-                const Fraction f = Convert(x);
+                const Fraction& f = Convert(x);
                 product.num = Times(product.num, f.num);
                 product.den = Times(product.den, f.den);
-                product = Settle(product);
+                product = Settle(std::move(product));
             }
             return product;
         }
@@ -237,7 +245,7 @@ private:
             return Atom(NormaliseOperands(e));
         }
         const Rational r = exponent->value();
-        const Fraction base = Convert(e->operand(0));
+        const Fraction& base = Convert(e->operand(0));
         if (r.IsInteger() && std::abs(r.num()) <= 8) {
             Fraction f;
             const std::int64_t k = std::abs(r.num());
@@ -321,8 +329,8 @@ private:
             return Fraction{};
         }
         ClearNegativeExponents(f);
-        f.num = ExpandSums(f.num);
-        f.den = ExpandSums(f.den);
+        ExpandSums(f.num);
+        ExpandSums(f.den);
         CancelMonomial(f);
         ExactQuotient(f);
         // A monic denominator, negated if that makes it provably non-negative (the sign then
@@ -358,26 +366,27 @@ private:
     static Monomial Content(const Fraction& f) { return Content({&f.num, &f.den}); }
 
     static Monomial Content(std::initializer_list<const Polynomial*> polynomials) {
-        std::map<Expr, Rational, decltype(&CanonicalLess)> lowest(&CanonicalLess);
-        std::map<Expr, int, decltype(&CanonicalLess)> count(&CanonicalLess);
+        // base -> its lowest exponent and the number of terms it occurs in
+        std::map<Expr, std::pair<Rational, std::size_t>, decltype(&CanonicalLess)> lowest(
+            &CanonicalLess);
         std::size_t terms = 0;
         for (const Polynomial* p : polynomials) {
             for (const auto& [m, c] : *p) {
                 ++terms;
                 for (const auto& [b, e] : m) {
-                    auto [it, inserted] = lowest.try_emplace(b, e);
-                    if (!inserted && e < it->second) {
-                        it->second = e;
+                    auto [it, inserted] = lowest.try_emplace(b, e, 0);
+                    if (!inserted && e < it->second.first) {
+                        it->second.first = e;
                     }
-                    ++count[b];
+                    ++it->second.second;
                 }
             }
         }
         Monomial g;
-        for (const auto& [b, e] : lowest) {
+        for (const auto& [b, entry] : lowest) {
+            const auto& [e, count] = entry;
             // A base missing from some term has exponent 0 there.
-            const Rational low =
-                static_cast<std::size_t>(count[b]) == terms ? e : std::min(e, Rational(0));
+            const Rational low = count == terms ? e : std::min(e, Rational(0));
             if (!low.IsZero()) {
                 g.emplace_back(b, low);
             }
@@ -411,21 +420,35 @@ private:
         }
     }
 
-    // Sums raised to a positive integer power inside a term are multiplied out.
-    Polynomial ExpandSums(const Polynomial& p) {
+    // A base that ExpandSums multiplies out.
+    bool Expands(Expr b, const Rational& e) {
+        return b->Is(NodeKind::Add) && e.IsInteger() && e.num() > 0 && e.num() <= 8
+               && IsOne(Convert(b).den);
+    }
+
+    // Sums raised to a positive integer power inside a term are multiplied out. Most
+    // polynomials have none, and are left as they are.
+    void ExpandSums(Polynomial& p) {
+        const bool any = std::ranges::any_of(p, [&](const auto& term) {
+            return std::ranges::any_of(term.first,
+                                       [&](const auto& f) { return Expands(f.first, f.second); });
+        });
+        if (any) {
+            p = Expanded(p);
+        }
+    }
+
+    Polynomial Expanded(const Polynomial& p) {
         Polynomial r;
         for (const auto& [m, c] : p) {
             Polynomial term = Constant(c);
             Monomial rest;
             for (const auto& [b, e] : m) {
-                if (b->Is(NodeKind::Add) && e.IsInteger() && e.num() > 0 && e.num() <= 8) {
-                    const Fraction inner = Convert(b);
-                    if (IsOne(inner.den)) {
-                        term = Times(term, Power(inner.num, e.num()));
-                        continue;
-                    }
+                if (Expands(b, e)) {
+                    term = Times(term, Power(Convert(b).num, e.num()));
+                } else {
+                    rest.emplace_back(b, e);
                 }
-                rest.emplace_back(b, e);
             }
             for (const auto& [mt, ct] : term) {
                 AddTerm(r, Times(mt, rest), ct);
@@ -456,6 +479,9 @@ private:
     // If the denominator's non-monomial part divides the numerator's exactly (or the other way
     // round), divide.
     void ExactQuotient(Fraction& f) {
+        if (f.den.size() <= 1) {
+            return; // a monomial denominator: its non-monomial part is 1
+        }
         auto [gn, pn] = SplitContent(f.num);
         auto [gd, pd] = SplitContent(f.den);
         if (pd.size() > 1) {
