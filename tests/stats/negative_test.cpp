@@ -97,6 +97,19 @@ TEST_CASE("a sampled pdf different from pdf(x) is rejected") {
     AETHER_REQUIRE_REJECTS(CheckSamplePDF(s, Hemispherical()));
 }
 
+// The allowance for the rounding of x grows with the lobe's slope; on the sharpest lobe tested
+// (alpha = 0.01, |grad log pdf| up to ~600 per radian: ~1.5e-4 in float) it still leaves a
+// density 0.1 % off rejected.
+TEST_CASE("a sampled pdf off by 0.1 percent on a sharp lobe is rejected") {
+    DirectionStrategy s = BeckmannNormals(0.01);
+    s.sample = [sample = s.sample](Vec2d u) {
+        auto r = sample(u);
+        r->pdf *= 1 + 1e-3;
+        return r;
+    };
+    AETHER_REQUIRE_REJECTS(CheckSamplePDF(s, Hemispherical()));
+}
+
 TEST_CASE("a wrong inverse is rejected") {
     DirectionStrategy s = PhongLobe(4);
     s.name = "Phong n=4 with the inverse of n=5";
