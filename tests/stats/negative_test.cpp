@@ -87,27 +87,31 @@ TEST_CASE("a density nonzero below the horizon is rejected by the support check"
     AETHER_REQUIRE_REJECTS(CheckSupport(s, Hemispherical()));
 }
 
-TEST_CASE("a sampled pdf different from pdf(x) is rejected") {
-    DirectionStrategy s = BeckmannNormals(0.1);
-    s.sample = [sample = s.sample](Vec2d u) {
+namespace {
+
+// s reporting (1 + error) times its density with each sample.
+DirectionStrategy SampledPdfOff(DirectionStrategy s, double error) {
+    s.sample = [sample = s.sample, error](Vec2d u) {
         auto r = sample(u);
-        r->pdf *= 1 + 1e-4;
+        r->pdf *= 1 + error;
         return r;
     };
-    AETHER_REQUIRE_REJECTS(CheckSamplePDF(s, Hemispherical()));
+    return s;
+}
+
+} // namespace
+
+TEST_CASE("a sampled pdf different from pdf(x) is rejected") {
+    AETHER_REQUIRE_REJECTS(
+        CheckSamplePDF(SampledPdfOff(BeckmannNormals(0.1), 1e-4), Hemispherical()));
 }
 
 // The allowance for the rounding of x grows with the lobe's slope; on the sharpest lobe tested
 // (alpha = 0.01, |grad log pdf| up to ~600 per radian: ~1.5e-4 in float) it still leaves a
 // density 0.1 % off rejected.
 TEST_CASE("a sampled pdf off by 0.1 percent on a sharp lobe is rejected") {
-    DirectionStrategy s = BeckmannNormals(0.01);
-    s.sample = [sample = s.sample](Vec2d u) {
-        auto r = sample(u);
-        r->pdf *= 1 + 1e-3;
-        return r;
-    };
-    AETHER_REQUIRE_REJECTS(CheckSamplePDF(s, Hemispherical()));
+    AETHER_REQUIRE_REJECTS(
+        CheckSamplePDF(SampledPdfOff(BeckmannNormals(0.01), 1e-3), Hemispherical()));
 }
 
 TEST_CASE("a wrong inverse is rejected") {
