@@ -105,6 +105,7 @@ const RuleTable& RulesFor(NodeKind kind);
 // The accuracy rewrites (simplify_accuracy.cpp), by node kind.
 const RuleTable& AddAccuracyRules();
 const RuleTable& LogAccuracyRules();
+const RuleTable& PowAccuracyRules();
 const RuleTable& AccuracyRulesFor(NodeKind kind);
 
 } // namespace aether::symbolic

@@ -170,6 +170,8 @@ const RuleTable& AccuracyRulesFor(NodeKind kind) {
         return AddAccuracyRules();
     case NodeKind::Log:
         return LogAccuracyRules();
+    case NodeKind::Pow:
+        return PowAccuracyRules();
     default:
         return none;
     }

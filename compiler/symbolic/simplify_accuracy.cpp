@@ -12,6 +12,11 @@
 namespace aether::symbolic {
 namespace {
 
+bool FractionalPower(const RuleInput& in) {
+    Expr y = in[kY];
+    return !in[kX]->IsLiteral() && !(y->IsLiteral() && y->value().IsInteger());
+}
+
 bool NotLiteral(const RuleInput& in) {
     return !in[kX]->IsLiteral();
 }
@@ -78,6 +83,15 @@ const RuleTable& AddAccuracyRules() {
         // and agrees elsewhere within an ulp (C99 7.12.6.3).
         Rewrite("exp-minus-one", Exp(p.x) + p.Lit(-1), Expm1(p.x), Rounding),
         Rewrite("one-minus-exp", p.Lit(1) + p.Lit(-1) * Exp(p.x), p.Lit(-1) * Expm1(p.x), Rounding),
+        // 1 - x^y = -expm1(y log x) for a y that is not an integer: x^y rounds near 1 where x
+        // is near 1 or y near 0 (the cosine u^(1/(n+1)) of a Phong lobe of high n), and its
+        // difference from 1 keeps only the bits beyond; y log x keeps them all. At x = 0 both
+        // sides are 1 (y > 0) or -inf (y < 0).
+        Rewrite("one-minus-power", p.Lit(1) + p.Lit(-1) * Pow(p.x, p.y),
+                p.Lit(-1) * Expm1(p.y * Log(p.x)), Rounding)
+            .When(FractionalPower),
+        Rewrite("power-minus-one", Pow(p.x, p.y) + p.Lit(-1), Expm1(p.y * Log(p.x)), Rounding)
+            .When(FractionalPower),
         // 1 - 1/(1 + x) = x/(1 + x): the left side cancels as x -> 0 (GGX's u = 1 - cos^2
         // form); the right side has one rounding per operation and no cancellation. For an x
         // in [0, inf] (tan^2 of a sampled direction, infinite at the horizon for u0 = 1) it is
@@ -102,6 +116,28 @@ const RuleTable& AddAccuracyRules() {
         Rewrite("inverse-square-minus-one", Pow(p.x, p.Lit(-2)) + p.Lit(-1),
                 (p.Lit(1) - p.x) * (p.Lit(1) + p.x) * Pow(p.x, p.Lit(-2)), Rounding)
             .When(NotLiteral),
+    };
+    return table;
+}
+
+const RuleTable& PowAccuracyRules() {
+    static Wilds p;
+    static const Expr v = p.ctx.Wild(kX, WildKind::Any, Shape::Vector(3));
+    using enum FloatSafety;
+    static const RuleTable table = {
+        // (v[k] / |v|)^z, the cosine of the angle between v and axis k to a power that is not
+        // a literal (a Phong lobe's n + 1), is (1 + tan^2)^(-z/2) with tan^2 the other squares
+        // over v[k]^2: the cosine's rounding (an ulp or two) would be multiplied by z, where
+        // tan^2 carries no cancellation. Equal for v[k] > 0; where v[k] < 0 the left side is
+        // not real, which the guards exclude.
+        Rewrite(
+            "power-of-cosine", Pow(p.y * Pow(Dot(v, v), p.Lit(-1, 2)), p.z),
+            [](const RuleInput& in) {
+                return Exp(in.ctx.Literal(-1, 2) * in[kZ]
+                           * Log1p(OtherSquares(in) * Pow(in[kY], in.ctx.Literal(-2))));
+            },
+            Domain)
+            .When([](const RuleInput& in) { return !in[kZ]->IsLiteral() && ComponentOf(in); }),
     };
     return table;
 }

@@ -191,11 +191,10 @@ TEST_CASE("generated microfacet reflection is finite at grazing incidence and al
 }
 
 // (cos theta_o, n): a lobe at normal incidence, a broad and a sharp one at oblique incidence;
-// the suite's time allows three (each costs ~3 s, the strategy's pdf being long). f64 passes.
-// f32 fails at n = 100, oblique, by a small margin: sample pdf off by 1.4e-5 (allowed 1.04e-5
-// with the rounding of x) and the inverse by 1.2e-5 (allowed 1.09e-5), the conditioning of
-// z = u^(1/101) in float.
-TEST_CASE("generated Blinn-Phong", AETHER_MAYFAIL_IN_F32) {
+// the suite's time allows three (each costs ~3 s, the strategy's pdf being long). At n = 100
+// the pdf's cos^n is taken as (1 + tan^2)^(-n/2) (a cosine's rounding would be multiplied
+// by n) and the sample's sin from 1 - u^(2/(n+1)) by expm1, so float passes too.
+TEST_CASE("generated Blinn-Phong") {
     // The half vector from reference::Phong, the reflection's density as for the microfacets.
     for (const auto& [cosThetaO, n] : {std::pair{1.0, 8.0}, {0.5, 1.0}, {0.5, 100.0}}) {
         const Vec3d wo = Incident(cosThetaO);
