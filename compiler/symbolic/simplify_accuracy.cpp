@@ -57,6 +57,20 @@ Expr OtherSquares(const RuleInput& in) {
     return Add(std::move(squares));
 }
 
+// (v[k] / |v|)^z, the cosine of the angle between v and axis k to a power that is not a
+// literal (a Phong lobe's n + 1), is (1 + tan^2)^(-z/2) with tan^2 the other squares over
+// v[k]^2: the cosine's rounding (an ulp or two) would be multiplied by z, where tan^2 carries
+// no cancellation. Equal for v[k] > 0; where v[k] < 0 the left side is not real, which the
+// guards exclude.
+bool VariablePowerOfCosine(const RuleInput& in) {
+    return !in[kZ]->IsLiteral() && ComponentOf(in);
+}
+
+Expr PowerOfCosine(const RuleInput& in) {
+    return Exp(in.ctx.Literal(-1, 2) * in[kZ]
+               * Log1p(OtherSquares(in) * Pow(in[kY], in.ctx.Literal(-2))));
+}
+
 } // namespace
 
 const RuleTable& AddAccuracyRules() {
@@ -123,21 +137,10 @@ const RuleTable& AddAccuracyRules() {
 const RuleTable& PowAccuracyRules() {
     static Wilds p;
     static const Expr v = p.ctx.Wild(kX, WildKind::Any, Shape::Vector(3));
-    using enum FloatSafety;
     static const RuleTable table = {
-        // (v[k] / |v|)^z, the cosine of the angle between v and axis k to a power that is not
-        // a literal (a Phong lobe's n + 1), is (1 + tan^2)^(-z/2) with tan^2 the other squares
-        // over v[k]^2: the cosine's rounding (an ulp or two) would be multiplied by z, where
-        // tan^2 carries no cancellation. Equal for v[k] > 0; where v[k] < 0 the left side is
-        // not real, which the guards exclude.
-        Rewrite(
-            "power-of-cosine", Pow(p.y * Pow(Dot(v, v), p.Lit(-1, 2)), p.z),
-            [](const RuleInput& in) {
-                return Exp(in.ctx.Literal(-1, 2) * in[kZ]
-                           * Log1p(OtherSquares(in) * Pow(in[kY], in.ctx.Literal(-2))));
-            },
-            Domain)
-            .When([](const RuleInput& in) { return !in[kZ]->IsLiteral() && ComponentOf(in); }),
+        Rewrite("power-of-cosine", Pow(p.y * Pow(Dot(v, v), p.Lit(-1, 2)), p.z), PowerOfCosine,
+                FloatSafety::Domain)
+            .When(VariablePowerOfCosine),
     };
     return table;
 }
