@@ -160,12 +160,11 @@ TEST_CASE("generated GGX normals") {
 
 // Reflections, above the surface only (the strategies' require): below it, near x = -o, the
 // density of a kept reflection would grow like 1 / |x + o|, beyond any cell quadrature. f64
-// passes. f32 at grazing incidence (cos theta_o = 0.01) fails at alpha <= 0.1: the generated
-// float code loses digits that the f64 code of the same formulas keeps at the same float
-// points (compared directly: the sampled density is off by 4e-4 relative, the inverse by 1.2e-4
-// at alpha = 0.01 where the exact inverse of the rounded point is within 1.9e-5 of u), so the
-// sample pdf check sees 5e-4 (Beckmann 2.9e-4) and the inverse 6.7e-4 against allowances of
-// 1e-4 and 5.4e-4 with the rounding of x.
+// passes. f32 at grazing incidence (cos theta_o = 0.01) fails at every alpha: the half-vector
+// Jacobian's |x.(x + o)| is 1 + x.o for unit x, ~2e-4 there, and a float x (or o, normalised
+// in float) is unit only to 1e-7, so the float pdf is off by ~5e-4 (sample pdf 5e-4, closed
+// form 1.4e-4) and the inverse's azimuth near the lobe's axis by 6.7e-4 (allowed 5.4e-4),
+// where the f64 code of the same formulas at the same float point is within 1.9e-5.
 TEST_CASE("generated Beckmann reflection, cos theta_o = 1") {
     RequireReflection(Distribution::Beckmann, 1, 131);
 }
