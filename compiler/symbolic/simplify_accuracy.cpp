@@ -12,9 +12,10 @@
 namespace aether::symbolic {
 namespace {
 
-bool FractionalPower(const RuleInput& in) {
-    Expr y = in[kY];
-    return !in[kX]->IsLiteral() && !(y->IsLiteral() && y->value().IsInteger());
+// A power whose exponent is not a literal (a Phong exponent): literal ones are square roots and
+// integer powers, cheaper as they are, and their cancellations have rules of their own.
+bool VariablePower(const RuleInput& in) {
+    return !in[kX]->IsLiteral() && !in[kY]->IsLiteral();
 }
 
 bool NotLiteral(const RuleInput& in) {
@@ -97,15 +98,15 @@ const RuleTable& AddAccuracyRules() {
         // and agrees elsewhere within an ulp (C99 7.12.6.3).
         Rewrite("exp-minus-one", Exp(p.x) + p.Lit(-1), Expm1(p.x), Rounding),
         Rewrite("one-minus-exp", p.Lit(1) + p.Lit(-1) * Exp(p.x), p.Lit(-1) * Expm1(p.x), Rounding),
-        // 1 - x^y = -expm1(y log x) for a y that is not an integer: x^y rounds near 1 where x
+        // 1 - x^y = -expm1(y log x) for a variable y: x^y rounds near 1 where x
         // is near 1 or y near 0 (the cosine u^(1/(n+1)) of a Phong lobe of high n), and its
         // difference from 1 keeps only the bits beyond; y log x keeps them all. At x = 0 both
         // sides are 1 (y > 0) or -inf (y < 0).
         Rewrite("one-minus-power", p.Lit(1) + p.Lit(-1) * Pow(p.x, p.y),
                 p.Lit(-1) * Expm1(p.y * Log(p.x)), Rounding)
-            .When(FractionalPower),
+            .When(VariablePower),
         Rewrite("power-minus-one", Pow(p.x, p.y) + p.Lit(-1), Expm1(p.y * Log(p.x)), Rounding)
-            .When(FractionalPower),
+            .When(VariablePower),
         // 1 - 1/(1 + x) = x/(1 + x): the left side cancels as x -> 0 (GGX's u = 1 - cos^2
         // form); the right side has one rounding per operation and no cancellation. For an x
         // in [0, inf] (tan^2 of a sampled direction, infinite at the horizon for u0 = 1) it is

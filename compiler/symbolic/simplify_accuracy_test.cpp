@@ -50,8 +50,8 @@ const std::vector<Example> kExamples = {
     {"difference-of-squares", [](Context& c, Expr a) { return 1 - Pow(a, L(c, 2)); }, "(1 - a) * (1 + a)", 1 - 1e-4},
     {"one-minus-inverse-square", [](Context& c, Expr a) { return 1 - Pow(a, L(c, -2)); }, "-(1 - a) * (1 + a) / a^2", 1 - 1e-5},
     {"inverse-square-minus-one", [](Context& c, Expr a) { return Pow(a, L(c, -2)) - 1; }, "(1 - a) * (1 + a) / a^2", 1 - 1e-5},
-    {"one-minus-power", [](Context& c, Expr a) { return 1 - Pow(a, c.Literal(1, 51)); }, "-expm1(log(a) / 51)", 1 - 1e-3},
-    {"power-minus-one", [](Context& c, Expr a) { return Pow(a, c.Literal(1, 51)) - 1; }, "expm1(log(a) / 51)", 1 - 1e-3},
+    {"one-minus-power", [](Context&, Expr a) { return 1 - Pow(a, a); }, "-expm1(a * log(a))", 1 - 1e-4},
+    {"power-minus-one", [](Context&, Expr a) { return Pow(a, a) - 1; }, "expm1(a * log(a))", 1 - 1e-4},
     {"power-of-cosine", [](Context& c, Expr a) { Expr v = c.Parameter("v", Shape::Vector(3)); return Pow(Index(v, 2) / Sqrt(Dot(v, v)), 1 / a); }, "exp(-log1p((v[0]^2 + v[1]^2) / v[2]^2) / (2 * a))", 1e-3},
     {"log-one-plus", [](Context&, Expr a) { return Log(1 + a); }, "log1p(a)", 1e-5},
 };
