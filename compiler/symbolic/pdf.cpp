@@ -223,7 +223,30 @@ private:
         return Expr();
     }
 
+    // x.(x + d) = |x + d|^2 / 2 for unit x and d: where x is near -d (a grazing reflection's
+    // half vector) the left side is 1 + x.d, which cancels against the rounding of |x| = 1,
+    // where the right side takes the small components of x + d as they are.
+    Expr HalfVectorDot(Expr e) {
+        if (!e->Is(NodeKind::Dot)) {
+            return Expr();
+        }
+        for (int k = 0; k < 2; ++k) {
+            Expr sum = e->operand(static_cast<std::size_t>(1 - k));
+            if (e->operand(static_cast<std::size_t>(k)) != point_) {
+                continue;
+            }
+            Expr d = Simplify(sum - point_);
+            if (!Mentions(d, point_, mentions_) && Simplify(Dot(d, d))->IsLiteral(Rational(1))) {
+                return e->context().Literal(1, 2) * Dot(sum, sum);
+            }
+        }
+        return Expr();
+    }
+
     Expr Rewrite(Expr e) {
+        if (Expr r = HalfVectorDot(e)) {
+            return r;
+        }
         if (!e->Is(NodeKind::Add) || e->arity() != 2) {
             return Expr();
         }

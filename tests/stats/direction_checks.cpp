@@ -61,9 +61,11 @@ std::pair<Vec3d, Vec3d> Tangents(Vec3d x) {
     return {a, Cross(x, a)};
 }
 
-// Finite-difference step on the sphere and in the unit square: far below the width of the
-// sharpest lobe tested (alpha = 0.01), far above float rounding (~1e-7), so a difference
-// measures the slope to a few percent.
+// Finite-difference steps. On the sphere: below the finest scale a density varies on (a lobe
+// of alpha = 0.01 seen through a grazing reflection's half vector, which magnifies x by
+// 1 / |x + o| = 50: 2e-4), above float rounding (6e-8), so a difference measures the slope to
+// ~10 %. In the unit square the maps vary on scales of u near 1.
+constexpr double kSphereStep = 1e-6;
 constexpr double kDifferenceStep = 1e-4;
 
 // |grad log pdf| at x on the sphere: how far the density moves when x does. Each tangent
@@ -73,10 +75,10 @@ double LogPdfSlope(const DirectionStrategy& strategy, Vec3d x, double at) {
     const auto [a, b] = Tangents(x);
     double squared = 0;
     for (Vec3d t : {a, b}) {
-        const double ahead = strategy.pdf(Normalize(x + kDifferenceStep * t));
-        const double behind = strategy.pdf(Normalize(x - kDifferenceStep * t));
+        const double ahead = strategy.pdf(Normalize(x + kSphereStep * t));
+        const double behind = strategy.pdf(Normalize(x - kSphereStep * t));
         const double slope =
-            std::min(std::abs(ahead - at), std::abs(at - behind)) / (kDifferenceStep * at);
+            std::min(std::abs(ahead - at), std::abs(at - behind)) / (kSphereStep * at);
         squared += slope * slope;
     }
     return std::sqrt(squared);
@@ -380,7 +382,9 @@ CheckResult CheckClosedForm(const DirectionStrategy& strategy,
             points.push_back(s->x);
     double worst = 0;
     for (Vec3d x : points) {
-        double p = strategy.pdf(x), c = closedForm(x);
+        // A closed form is a function on the sphere: a sample rounded off it (|x| = 1 within
+        // 1e-7) stands for x / |x|, where the closed form is taken.
+        double p = strategy.pdf(x), c = closedForm(Normalize(x));
         double error = std::abs(p - c) / std::max(std::abs(c), kNegligibleDensity);
         if (std::abs(p - c) <= kNegligibleDensity * tolerance)
             error = 0;

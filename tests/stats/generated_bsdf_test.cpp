@@ -160,11 +160,12 @@ TEST_CASE("generated GGX normals") {
 
 // Reflections, above the surface only (the strategies' require): below it, near x = -o, the
 // density of a kept reflection would grow like 1 / |x + o|, beyond any cell quadrature. f64
-// passes. f32 at grazing incidence (cos theta_o = 0.01) fails at every alpha: the half-vector
-// Jacobian's |x.(x + o)| is 1 + x.o for unit x, ~2e-4 there, and a float x (or o, normalised
-// in float) is unit only to 1e-7, so the float pdf is off by ~5e-4 (sample pdf 5e-4, closed
-// form 1.4e-4) and the inverse's azimuth near the lobe's axis by 6.7e-4 (allowed 5.4e-4),
-// where the f64 code of the same formulas at the same float point is within 1.9e-5.
+// passes. f32 at grazing incidence (cos theta_o = 0.01) fails at alpha <= 0.1 through the
+// float normalisation of wo: o = wo / |wo| carries 6e-8 in each component, against half-vector
+// components x + o of ~1e-4 there, so the float pdf at alpha = 0.01 is off by 4e-4 (sample pdf
+// 4.5e-4 beyond an allowance of 2.7e-5, closed form 4.2e-4) and the inverse's azimuth near the
+// lobe's axis by 6.7e-4 (allowed 5.4e-4; at alpha = 0.1 6e-5 against 3.8e-5); the f64 code of
+// the same formulas at the same float point is within 1.9e-5. alpha >= 0.5 passes.
 TEST_CASE("generated Beckmann reflection, cos theta_o = 1") {
     RequireReflection(Distribution::Beckmann, 1, 131);
 }
