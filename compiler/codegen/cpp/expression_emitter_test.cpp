@@ -43,6 +43,31 @@ TEST_CASE("operators follow C++ precedence with no redundant parentheses", "[cod
           == "return u.x < u.y ? u.x : 2.0 * u.y;");
 }
 
+TEST_CASE("a subexpression used twice is one named temporary", "[codegen]") {
+    Context ctx;
+    Expr r = Sqrt(ctx.Uniform(0));
+    Expr phi = 2 * ctx.Pi() * ctx.Uniform(1);
+    CHECK(EmitOne(r * Cos(phi) + r * Sin(phi))
+          == "    const Float t0 = SafeSqrt(u.x);\n"
+             "    const Float t1 = 2.0f * kPi * u.y;\n"
+             "return t0 * std::sin(t1) + t0 * std::cos(t1);");
+}
+
+TEST_CASE("squares multiply a computed-once base", "[codegen]") {
+    Context ctx;
+    CHECK(EmitOne(Pow(1 + ctx.Uniform(0), ctx.Literal(2)))
+          == "    const Float t0 = 1.0f + u.x;\nreturn t0 * t0;");
+}
+
+TEST_CASE("vector expressions reach the emitter as components of their parameters", "[codegen]") {
+    Context ctx;
+    Expr v = ctx.Parameter("v", Shape::Vector(3));
+    Scalarizer scalars;
+    CHECK(EmitOne(scalars.Scalar(Dot(v, v))) == "return v.x * v.x + v.y * v.y + v.z * v.z;");
+    Expr w = MakeVector({ctx.Uniform(0), ctx.Uniform(1), ctx.Parameter("a")});
+    CHECK(EmitOne(scalars.Component(Cross(v, w), 0)) == "return a * v.y - u.y * v.z;");
+}
+
 TEST_CASE("a conjunction inside a disjunction is parenthesized, as -Wparentheses asks",
           "[codegen]") {
     Context ctx;
