@@ -54,6 +54,16 @@ CallTyping TypeBuiltinCall(std::string_view name, const std::vector<std::string>
         }
         return std::nullopt;
     };
+    // One argument of one kind, and a result that does not depend on it.
+    auto oneOf = [&](TypeKind kind, std::string_view expected, const Type* result) -> CallTyping {
+        if (auto e = arity(1)) {
+            return *e;
+        }
+        if (!opaque && !args[0]->Is(kind)) {
+            return NoOverload(name, args, expected);
+        }
+        return {result, ""};
+    };
 
     if (std::find(kUnaryMath.begin(), kUnaryMath.end(), name) != kUnaryMath.end() || name == "abs"
         || name == "sign") {
@@ -136,22 +146,10 @@ CallTyping TypeBuiltinCall(std::string_view name, const std::vector<std::string>
         return {name == "length" ? types.Float() : (opaque ? types.Unknown() : args[0]), ""};
     }
     if (name == "transpose") {
-        if (auto e = arity(1)) {
-            return *e;
-        }
-        if (!opaque && !args[0]->Is(TypeKind::Mat3)) {
-            return NoOverload(name, args, "a mat3");
-        }
-        return {types.Mat3(), ""};
+        return oneOf(TypeKind::Mat3, "a mat3", types.Mat3());
     }
     if (name == "luminance") {
-        if (auto e = arity(1)) {
-            return *e;
-        }
-        if (!opaque && !args[0]->Is(TypeKind::Rgb)) {
-            return NoOverload(name, args, "an rgb");
-        }
-        return {types.Float(), ""};
+        return oneOf(TypeKind::Rgb, "an rgb", types.Float());
     }
     if (name == "uniform" || name == "uniform2" || name == "uniform3") {
         if (auto e = arity(0)) {
@@ -161,13 +159,7 @@ CallTyping TypeBuiltinCall(std::string_view name, const std::vector<std::string>
     }
     // A strategy's require(condition): no sample where the condition fails.
     if (name == "require") {
-        if (auto e = arity(1)) {
-            return *e;
-        }
-        if (!opaque && !args[0]->Is(TypeKind::Bool)) {
-            return NoOverload(name, args, "a bool");
-        }
-        return {types.Void(), ""};
+        return oneOf(TypeKind::Bool, "a bool", types.Void());
     }
     if (name == "choose") {
         if (n != 1 && n != 2) {

@@ -183,8 +183,9 @@ Replacements OnUnitSphere(Expr point) {
 
 // For a direction x and a unit vector d (a frame's column), x.d - 1 = -|x - d|^2 / 2: near d
 // the left side cancels (1 - x.d of a float x is off by ulp / (1 - x.d), the inverse of a narrow
-// cone about d), the right side takes the small differences x - d, exact to an ulp. Applied
-// after simplification, which would expand |x - d|^2 again.
+// cone about d), the right side takes the small differences x - d, exact to an ulp; likewise
+// x.(x + d) = |x + d|^2 / 2 near -d. Applied after simplification, which would expand the
+// squares again.
 class NearUnitVectors {
 public:
     explicit NearUnitVectors(Expr point) : point_(point) {}
@@ -208,39 +209,39 @@ public:
     }
 
 private:
-    // d with e = dot(point, d), d a unit vector that does not depend on the point.
-    Expr UnitPartner(Expr e) {
+    // y with e = dot(point, y), or null.
+    Expr PairedWithPoint(Expr e) {
         if (!e->Is(NodeKind::Dot)) {
             return Expr();
         }
         for (int k = 0; k < 2; ++k) {
-            Expr d = e->operand(static_cast<std::size_t>(1 - k));
-            if (e->operand(static_cast<std::size_t>(k)) == point_ && !Mentions(d, point_, mentions_)
-                && Simplify(Dot(d, d))->IsLiteral(Rational(1))) {
-                return d;
+            if (e->operand(static_cast<std::size_t>(k)) == point_) {
+                return e->operand(static_cast<std::size_t>(1 - k));
             }
         }
         return Expr();
+    }
+
+    // A unit vector that does not depend on the point.
+    bool UnitApart(Expr d) {
+        return !Mentions(d, point_, mentions_) && Simplify(Dot(d, d))->IsLiteral(Rational(1));
+    }
+
+    // d with e = dot(point, d), d a unit vector that does not depend on the point.
+    Expr UnitPartner(Expr e) {
+        Expr d = PairedWithPoint(e);
+        return d && UnitApart(d) ? d : Expr();
     }
 
     // x.(x + d) = |x + d|^2 / 2 for unit x and d: where x is near -d (a grazing reflection's
     // half vector) the left side is 1 + x.d, which cancels against the rounding of |x| = 1,
     // where the right side takes the small components of x + d as they are.
     Expr HalfVectorDot(Expr e) {
-        if (!e->Is(NodeKind::Dot)) {
+        Expr sum = PairedWithPoint(e);
+        if (!sum || !UnitApart(Simplify(sum - point_))) {
             return Expr();
         }
-        for (int k = 0; k < 2; ++k) {
-            Expr sum = e->operand(static_cast<std::size_t>(1 - k));
-            if (e->operand(static_cast<std::size_t>(k)) != point_) {
-                continue;
-            }
-            Expr d = Simplify(sum - point_);
-            if (!Mentions(d, point_, mentions_) && Simplify(Dot(d, d))->IsLiteral(Rational(1))) {
-                return e->context().Literal(1, 2) * Dot(sum, sum);
-            }
-        }
-        return Expr();
+        return e->context().Literal(1, 2) * Dot(sum, sum);
     }
 
     Expr Rewrite(Expr e) {

@@ -58,6 +58,11 @@ Expr OtherSquares(const RuleInput& in) {
     return Add(std::move(squares));
 }
 
+// tan^2 of the angle between v and axis k, without cancellation: the other squares over v[k]^2.
+Expr TanSquared(const RuleInput& in) {
+    return OtherSquares(in) * Pow(in[kY], in.ctx.Literal(-2));
+}
+
 // (v[k] / |v|)^z, the cosine of the angle between v and axis k to a power that is not a
 // literal (a Phong lobe's n + 1), is (1 + tan^2)^(-z/2) with tan^2 the other squares over
 // v[k]^2: the cosine's rounding (an ulp or two) would be multiplied by z, where tan^2 carries
@@ -68,8 +73,7 @@ bool VariablePowerOfCosine(const RuleInput& in) {
 }
 
 Expr PowerOfCosine(const RuleInput& in) {
-    return Exp(in.ctx.Literal(-1, 2) * in[kZ]
-               * Log1p(OtherSquares(in) * Pow(in[kY], in.ctx.Literal(-2))));
+    return Exp(in.ctx.Literal(-1, 2) * in[kZ] * Log1p(TanSquared(in)));
 }
 
 } // namespace
@@ -82,17 +86,12 @@ const RuleTable& AddAccuracyRules() {
         // dot(v, v) / v[k]^2 - 1 = tan^2 of the angle between v and axis k (the half vector
         // v = x + o of a reflection about a normal near the pole) is the sum of the other two
         // squares over v[k]^2, which does not cancel where v[k] dominates.
-        Rewrite(
-            "dot-over-square-minus-one", p.Lit(-1) + Dot(v, v) * Pow(p.y, p.Lit(-2)),
-            [](const RuleInput& in) { return OtherSquares(in) * Pow(in[kY], in.ctx.Literal(-2)); },
-            Rounding)
+        Rewrite("dot-over-square-minus-one", p.Lit(-1) + Dot(v, v) * Pow(p.y, p.Lit(-2)),
+                TanSquared, Rounding)
             .When(ComponentOf),
         Rewrite(
             "one-minus-dot-over-square", p.Lit(1) + p.Lit(-1) * Dot(v, v) * Pow(p.y, p.Lit(-2)),
-            [](const RuleInput& in) {
-                return in.ctx.Literal(-1) * OtherSquares(in) * Pow(in[kY], in.ctx.Literal(-2));
-            },
-            Rounding)
+            [](const RuleInput& in) { return in.ctx.Literal(-1) * TanSquared(in); }, Rounding)
             .When(ComponentOf),
         // exp(x) - 1 loses every bit as x -> 0 (exp(x) rounds to 1); expm1 is accurate there
         // and agrees elsewhere within an ulp (C99 7.12.6.3).

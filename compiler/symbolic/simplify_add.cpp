@@ -126,10 +126,10 @@ const RuleTable& AddRules() {
         // Hoisting a shared condition evaluates the same operations on the side taken.
         Rewrite("add-select", Select(p.cond, p.x, p.y) + Select(p.cond, p.z, p.w),
                 Select(p.cond, p.x + p.z, p.y + p.w), Exact),
-        // Componentwise addition is what a vector sum evaluates to.
         // Exact where w != 0 (there the left side is not finite).
         Rewrite("add-cancel-over-denominator", p.c0 + p.y * Pow(p.w, p.c1), CancelOverDenominator,
                 Domain),
+        // Componentwise addition is what a vector sum evaluates to.
         Rewrite("add-vectors", p.x + p.y, AddComponents, Exact).When(BothVectors),
     };
     return table;

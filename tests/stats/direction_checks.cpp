@@ -5,6 +5,7 @@
 #include "rng.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -55,26 +56,20 @@ std::vector<Vec3d> CoveringDirections() {
     return points;
 }
 
-// Two unit tangents of the sphere at x.
-std::pair<Vec3d, Vec3d> Tangents(Vec3d x) {
-    const Vec3d a = Normalize(Cross(std::abs(x.x) < 0.9 ? Vec3d{1, 0, 0} : Vec3d{0, 1, 0}, x));
-    return {a, Cross(x, a)};
-}
-
 // Finite-difference steps. On the sphere: below the finest scale a density varies on (a lobe
 // of alpha = 0.01 seen through a grazing reflection's half vector, which magnifies x by
 // 1 / |x + o| = 50: 2e-4), above float rounding (6e-8), so a difference measures the slope to
 // ~10 %. In the unit square the maps vary on scales of u near 1.
 constexpr double kSphereStep = 1e-6;
-constexpr double kDifferenceStep = 1e-4;
+constexpr double kSquareStep = 1e-4;
 
 // |grad log pdf| at x on the sphere: how far the density moves when x does. Each tangent
 // takes the smaller of the one-sided slopes, so a support boundary next to x (the density
 // dropping to 0 at a horizon) does not count as sensitivity.
 double LogPdfSlope(const DirectionStrategy& strategy, Vec3d x, double at) {
-    const auto [a, b] = Tangents(x);
+    const std::array<Vec3d, 3> frame = FrameAbout(x);
     double squared = 0;
-    for (Vec3d t : {a, b}) {
+    for (Vec3d t : {frame[0], frame[1]}) {
         const double ahead = strategy.pdf(Normalize(x + kSphereStep * t));
         const double behind = strategy.pdf(Normalize(x - kSphereStep * t));
         const double slope =
@@ -89,11 +84,11 @@ double LogPdfSlope(const DirectionStrategy& strategy, Vec3d x, double at) {
 double LeastSingularValue(const DirectionStrategy& strategy, Vec2d u, Vec3d x) {
     Vec3d columns[2];
     for (int k = 0; k < 2; ++k) {
-        const Vec2d step = k == 0 ? Vec2d{kDifferenceStep, 0} : Vec2d{0, kDifferenceStep};
+        const Vec2d step = k == 0 ? Vec2d{kSquareStep, 0} : Vec2d{0, kSquareStep};
         std::optional<DirectionSample> ahead = strategy.sample(u + step);
         std::optional<DirectionSample> behind = strategy.sample(u - step);
         const Vec3d hi = ahead ? ahead->x : x, lo = behind ? behind->x : x;
-        const double width = ((ahead ? 1 : 0) + (behind ? 1 : 0)) * kDifferenceStep;
+        const double width = ((ahead ? 1 : 0) + (behind ? 1 : 0)) * kSquareStep;
         if (width == 0)
             return 0;
         columns[k] = (1 / width) * (hi - lo);

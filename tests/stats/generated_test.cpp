@@ -149,13 +149,6 @@ TEST_CASE("generated sphere light point") {
 
 namespace {
 
-// Columns of an orthonormal frame whose third column is n (Duff et al. 2017).
-std::array<Vec3d, 3> FrameAbout(Vec3d n) {
-    const double sign = std::copysign(1.0, n.z), a = -1 / (sign + n.z), b = n.x * n.y * a;
-    return {Vec3d{1 + sign * n.x * n.x * a, sign * b, -sign * n.x},
-            Vec3d{b, sign + n.y * n.y * a, -n.y}, n};
-}
-
 // The sphere 3 away from p: radius 2.4 subtends cos theta_max = 0.6, radius 0.3 gives
 // sqrt(0.99), a narrow cone off every axis of the grid.
 void RequireSphereLightCone(double radius, DirectionCheckOptions o) {

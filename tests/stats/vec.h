@@ -1,6 +1,7 @@
 // Tiny double-precision vectors, so the harness depends on nothing but the standard library.
 #pragma once
 
+#include <array>
 #include <cmath>
 
 namespace aether::stats {
@@ -47,6 +48,13 @@ inline double Length(Vec3d a) {
 }
 inline Vec3d Normalize(Vec3d a) {
     return (1 / Length(a)) * a;
+}
+
+// Columns of an orthonormal frame whose third column is the unit vector n (Duff et al. 2017).
+inline std::array<Vec3d, 3> FrameAbout(Vec3d n) {
+    const double sign = std::copysign(1.0, n.z), a = -1 / (sign + n.z), b = n.x * n.y * a;
+    return {Vec3d{1 + sign * n.x * n.x * a, sign * b, -sign * n.x},
+            Vec3d{b, sign + n.y * n.y * a, -n.y}, n};
 }
 
 inline bool IsFinite(Vec2d a) {
