@@ -6,8 +6,9 @@ add_subdirectory(symbolic)
 add_subdirectory(lower)
 add_subdirectory(codegen/cpp)
 add_subdirectory(codegen/llvm)
+add_subdirectory(codegen/integrator)
 
 add_library(aether_compiler INTERFACE)
-target_link_libraries(aether_compiler INTERFACE aether_frontend aether_sema aether_symbolic aether_lower aether_codegen_cpp aether_codegen_llvm)
+target_link_libraries(aether_compiler INTERFACE aether_frontend aether_sema aether_symbolic aether_lower aether_codegen_cpp aether_codegen_llvm aether_codegen_integrator)
 
 add_subdirectory(driver)

@@ -1,0 +1,4 @@
+# The integrator backend: integrators (syntax trees checked by sema) to plugin C++ source.
+aether_add_library(aether_codegen_integrator
+    SOURCES integrator_emitter.cpp
+    DEPENDS aether_frontend aether_sema)

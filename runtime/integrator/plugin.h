@@ -1,0 +1,51 @@
+// The interface between `aethc render` and a compiled integrator: aethc generates C++ from an
+// integrator written in the language, compiles it into a shared object and loads it; the
+// object exports one C function, aether_integrator_plugin(), returning the table below. The
+// host (aethc) loads the scene and owns the render loop; the plugin computes the radiance of
+// one film sample. Both sides are compiled from the same runtime headers; kIntegratorAbiVersion
+// changes whenever this table or a type it passes changes layout.
+#pragma once
+
+#include "math/rgb.h"
+#include "math/vector.h"
+#include "sampler/sampler.h"
+
+#include <string>
+
+namespace aether::rt {
+
+struct RenderScene;
+
+inline constexpr int kIntegratorAbiVersion = 1;
+
+// One parameter the integrator declares, e.g. `max_depth: int = 6`. The host reads it from the
+// scene's <integrator> node (its Mitsuba name is the same), the command line may override it.
+struct IntegratorParameterInfo {
+    enum class Type { Int, Float, Bool };
+    const char* name;
+    Type type;
+    double defaultValue;
+};
+
+struct IntegratorPlugin {
+    int abiVersion; // kIntegratorAbiVersion of the headers the plugin was compiled against
+    const char* name;
+    int parameterCount;
+    const IntegratorParameterInfo* parameters;
+    // The integrator's state for one render of `scene`; values[i] is parameters[i]'s value.
+    // Returns null and sets *error for a scene the integrator cannot render (for example a
+    // material it has no sampling strategy for).
+    void* (*create)(const RenderScene* scene, const double* values, std::string* error);
+    void (*destroy)(void* state);
+    // Radiance arriving through film position pFilm (pixels from the top-left corner) of
+    // pixel (x, y), drawing its uniforms from `sampler`. Called from many threads at once.
+    Rgb (*radiance)(const void* state, int x, int y, Vec2f pFilm, Sampler* sampler);
+};
+
+} // namespace aether::rt
+
+extern "C" {
+using AetherIntegratorPluginFunction = const aether::rt::IntegratorPlugin* (*)();
+// The symbol every compiled integrator defines.
+inline constexpr const char* kAetherIntegratorPluginSymbol = "aether_integrator_plugin";
+}
