@@ -14,6 +14,10 @@ aether_add_library(aether_rt
         film/film.cpp
         film/splat_film.cpp
         film/image_io.cpp
+        integrator/bsdf_sampling.cpp
+        integrator/emitter_table.cpp
+        integrator/path.cpp
+        integrator/render_scene.cpp
         math/transform.cpp
         raycast/embree_raycaster.cpp
         raycast/scene_raycaster.cpp

@@ -29,6 +29,7 @@ public:
         return f * specularReflectance_ * (d * g / (4 * wo.z * wi.z));
     }
     BsdfFlags Flags() const { return BsdfFlags::Reflection | BsdfFlags::Glossy; }
+    const MicrofacetDistribution& Distribution() const { return distrib_; }
     void SetSpecularReflectance(Rgb value) { specularReflectance_ = value; }
 
 private:

@@ -46,6 +46,7 @@ public:
     }
     // The material on one side, for textured parameters to be filled in (see material.h).
     OneSidedBsdf& Side(bool back) { return back ? back_ : front_; }
+    const OneSidedBsdf& Side(bool back) const { return back ? back_ : front_; }
 
 private:
     OneSidedBsdf front_, back_;

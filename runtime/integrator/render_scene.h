@@ -8,17 +8,13 @@
 #include "integrator/emitter_table.h"
 #include "raycast/scene_raycaster.h"
 #include "scene/scene_description.h"
-#include "sensor/perspective.h"
 #include "sensor/thin_lens.h"
 #include "texture/texture.h"
 
 #include <memory>
-#include <variant>
 #include <vector>
 
 namespace aether::rt {
-
-using Camera = std::variant<PerspectiveCamera, ThinLensCamera>;
 
 struct RenderScene {
     SceneDescription description;
@@ -27,7 +23,8 @@ struct RenderScene {
     std::vector<Material> materials; // indexed like description.bsdfs
     std::vector<Emitter> emitters;   // indexed like description.emitters
     EmitterTable emitterTable;       // the emissive primitives, by power
-    Camera camera;
+    // Both Mitsuba sensors: a perspective camera is a thin lens of aperture 0.
+    ThinLensCamera camera;
     int width = 0, height = 0; // the film, in pixels
 
     explicit RenderScene(SceneDescription scene);

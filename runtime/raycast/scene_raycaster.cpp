@@ -53,6 +53,7 @@ Vec3f TriangleDpdu(Vec3f p0, Vec3f p1, Vec3f p2, Vec2f uv0, Vec2f uv1, Vec2f uv2
 
 SceneRaycaster::SceneRaycaster(const SceneDescription& scene) {
     shapeMesh_.assign(scene.shapes.size(), -1);
+    shapeGeometry_.assign(scene.shapes.size(), 0);
     for (size_t i = 0; i < scene.shapes.size(); ++i) {
         const ShapeDesc& shape = scene.shapes[i];
         Geometry g;
@@ -82,6 +83,7 @@ SceneRaycaster::SceneRaycaster(const SceneDescription& scene) {
             geometries_.resize(id + 1);
         }
         geometries_[id] = g;
+        shapeGeometry_[i] = id;
     }
     raycaster_.Commit();
 }
@@ -101,18 +103,39 @@ std::optional<SurfaceHit> SceneRaycaster::Intersect(const Ray& ray) const {
     if (!hit) {
         return std::nullopt;
     }
-    const Geometry& g = geometries_[hit->geometryId];
-    SurfaceHit s;
+    SurfaceHit s = Record(geometries_[hit->geometryId], hit->primitiveId, hit->b1, hit->b2,
+                          Normalize(hit->ng));
     s.t = hit->t;
+    return s;
+}
+
+SurfaceHit SceneRaycaster::TriangleSurface(int shape, uint32_t primitive, float b1,
+                                           float b2) const {
+    return Record(geometries_[shapeGeometry_.at(static_cast<size_t>(shape))], primitive, b1, b2,
+                  {});
+}
+
+SurfaceHit SceneRaycaster::SphereSurface(int shape, Vec3f n) const {
+    return Record(geometries_[shapeGeometry_.at(static_cast<size_t>(shape))], 0, 0, 0, n);
+}
+
+std::optional<Sphere> SceneRaycaster::SphereShape(int shape) const {
+    const Geometry& g = geometries_[shapeGeometry_.at(static_cast<size_t>(shape))];
+    return g.mesh < 0 ? std::optional<Sphere>(g.sphere) : std::nullopt;
+}
+
+SurfaceHit SceneRaycaster::Record(const Geometry& g, uint32_t primitive, float b1, float b2,
+                                  Vec3f sphereNormal) const {
+    SurfaceHit s;
     s.shape = g.shape;
     s.material = g.material;
     s.emitter = g.emitter;
-    s.primitive = hit->primitiveId;
+    s.primitive = primitive;
     if (g.mesh < 0) {
         s.kind = SurfaceHit::Kind::Sphere;
         s.center = g.sphere.center;
         s.radius = g.sphere.radius;
-        const Vec3f n = Normalize(hit->ng);
+        const Vec3f n = sphereNormal;
         s.ng = g.flipNormals ? -n : n;
         // dp/du runs along the azimuth (Mitsuba's sphere parameterization, below).
         s.shading = FrameAlong(s.ng, {-n.y, n.x, 0});
@@ -124,12 +147,12 @@ std::optional<SurfaceHit> SceneRaycaster::Intersect(const Ray& ray) const {
         return s;
     }
     const TriangleMesh& mesh = meshes_[static_cast<size_t>(g.mesh)];
-    const Triangle& tri = mesh.triangles[hit->primitiveId];
+    const Triangle& tri = mesh.triangles[primitive];
     s.p0 = mesh.positions[tri.v0];
     s.p1 = mesh.positions[tri.v1];
     s.p2 = mesh.positions[tri.v2];
-    s.b1 = hit->b1;
-    s.b2 = hit->b2;
+    s.b1 = b1;
+    s.b2 = b2;
     const float b0 = 1 - s.b1 - s.b2;
     s.ng = Normalize(Cross(s.p1 - s.p0, s.p2 - s.p0));
     Vec3f ns = s.ng;

@@ -46,6 +46,14 @@ public:
     std::optional<SurfaceHit> Intersect(const Ray& ray) const;
     bool Occluded(const Ray& ray) const;
 
+    // The record of a point that was not found by a ray (a sampled point on an emitter): on
+    // triangle `primitive` of a mesh shape at barycentrics (b1, b2), or on a sphere shape where
+    // its outward unit normal is n. t is 0.
+    SurfaceHit TriangleSurface(int shape, uint32_t primitive, float b1, float b2) const;
+    SurfaceHit SphereSurface(int shape, Vec3f n) const;
+    // The world-space sphere of a sphere shape, none for a mesh.
+    std::optional<Sphere> SphereShape(int shape) const;
+
     size_t TriangleCount() const { return triangleCount_; }
     size_t SphereCount() const { return sphereCount_; }
     const Bounds3f& Bounds() const { return bounds_; }
@@ -62,9 +70,13 @@ private:
         Sphere sphere;
     };
 
+    SurfaceHit Record(const Geometry& g, uint32_t primitive, float b1, float b2,
+                      Vec3f sphereNormal) const;
+
     EmbreeRaycaster raycaster_;
     std::vector<TriangleMesh> meshes_;
     std::vector<int> shapeMesh_;       // per shape: index into meshes_ or -1
+    std::vector<uint32_t> shapeGeometry_; // per shape: its Embree geometry id
     std::vector<Geometry> geometries_; // indexed by Embree geometry id
     size_t triangleCount_ = 0, sphereCount_ = 0;
     Bounds3f bounds_;

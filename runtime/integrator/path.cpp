@@ -1,0 +1,393 @@
+#include "integrator/path.h"
+
+#include "emitter/area.h"
+#include "integrator/bsdf_sampling.h"
+#include "raycast/visibility.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace aether::rt {
+
+namespace {
+
+constexpr float kPi = std::numbers::pi_v<float>;
+
+Vec3f UniformSphere(Vec2f u) {
+    const float z = 1 - 2 * u.x;
+    const float r = std::sqrt(std::max(0.0f, 1 - z * z));
+    const float phi = 2 * kPi * u.y;
+    return {r * std::cos(phi), r * std::sin(phi), z};
+}
+
+Vertex SurfaceVertex(const SurfaceHit& hit, Vec3f p) {
+    Vertex v;
+    v.kind = Vertex::Kind::Surface;
+    v.p = p;
+    v.ng = hit.ng;
+    v.shading = hit.shading;
+    v.uv = hit.uv;
+    v.material = hit.material;
+    v.emitter = hit.emitter;
+    v.shape = hit.shape;
+    v.primitive = hit.primitive;
+    return v;
+}
+
+Vertex EnvironmentVertex(Vec3f w) {
+    Vertex v;
+    v.kind = Vertex::Kind::Environment;
+    v.p = w;
+    v.ng = {};
+    v.shading = Frame::FromZ(w);
+    v.uv = {};
+    v.material = v.emitter = v.shape = -1;
+    v.primitive = 0;
+    return v;
+}
+
+// The direction from vertex a to vertex b and, for a surface b, the Jacobian |cos θb| / d² from
+// solid angle at a to area at b (1 for an environment b, whose measure is solid angle).
+Vec3f Towards(const Vertex& a, const Vertex& b, float* jacobian) {
+    if (b.kind == Vertex::Kind::Environment) {
+        *jacobian = 1;
+        return b.p;
+    }
+    const Vec3f d = b.p - a.p;
+    const float dist2 = LengthSquared(d);
+    if (!(dist2 > 0)) {
+        *jacobian = 0;
+        return {0, 0, 1};
+    }
+    const Vec3f w = d / std::sqrt(dist2);
+    *jacobian = LengthSquared(b.ng) > 0 ? AbsDot(b.ng, w) / dist2 : 1 / dist2;
+    return w;
+}
+
+// Radiance the vertex emits towards `to`.
+Rgb EmittedTowards(const RenderScene& scene, const Vertex& v, const Vertex& to) {
+    if (v.kind == Vertex::Kind::Environment) {
+        return EnvironmentLe(scene.emitters, v.p);
+    }
+    if (v.kind != Vertex::Kind::Surface || v.emitter < 0) {
+        return Rgb(0);
+    }
+    const auto* area = std::get_if<AreaEmitter>(&scene.emitters[static_cast<size_t>(v.emitter)]);
+    return area ? area->L(v.ng, Normalize(to.p - v.p)) : Rgb(0);
+}
+
+bool Connectable(const Vertex& v) {
+    return v.kind == Vertex::Kind::Surface && v.material >= 0;
+}
+
+} // namespace
+
+void Path::Append(StrategyId strategy, int64_t x, int64_t y) {
+    if (slotCount_ == kCapacity) {
+        return;
+    }
+    slots_[static_cast<size_t>(slotCount_++)] = {strategy, x, y, 0, Rgb(0)};
+}
+
+void Path::Sample() {
+    while (!failed_ && vertexCount_ < slotCount_) {
+        if (SampleSlot(vertexCount_)) {
+            ++vertexCount_;
+        } else {
+            failed_ = true;
+        }
+    }
+}
+
+Path Path::Slice(int64_t i, int64_t j) const {
+    Path p(*context_);
+    const int begin = static_cast<int>(std::clamp<int64_t>(i, 0, slotCount_));
+    const int end = static_cast<int>(std::clamp<int64_t>(j, begin, slotCount_));
+    for (int k = begin; k < end; ++k) {
+        p.slots_[static_cast<size_t>(p.slotCount_++)] = slots_[static_cast<size_t>(k)];
+    }
+    for (int k = begin; k < std::min(end, vertexCount_); ++k) {
+        p.vertices_[static_cast<size_t>(p.vertexCount_++)] = vertices_[static_cast<size_t>(k)];
+    }
+    p.failed_ = failed_ && end > vertexCount_;
+    return p;
+}
+
+float Path::Pdf() const {
+    float pdf = 1;
+    for (int k = 0; k < vertexCount_; ++k) {
+        pdf *= slots_[static_cast<size_t>(k)].pdf;
+    }
+    return Complete() ? pdf : 0.0f;
+}
+
+Rgb Path::Contribution() const {
+    if (!Complete() || vertexCount_ < 2) {
+        return Rgb(0);
+    }
+    const Vertex& last = vertices_[static_cast<size_t>(vertexCount_ - 1)];
+    const Vertex& previous = vertices_[static_cast<size_t>(vertexCount_ - 2)];
+    const Rgb beta = slots_[static_cast<size_t>(vertexCount_ - 1)].beta;
+    if (beta.IsBlack()) {
+        return Rgb(0);
+    }
+    return beta * EmittedTowards(*context_->scene, last, previous);
+}
+
+bool Path::SampleSlot(int i) {
+    switch (slots_[static_cast<size_t>(i)].strategy) {
+    case StrategyId::SensorPosition: return SampleSensorPosition(i);
+    case StrategyId::SensorDirection: return SampleSensorDirection(i);
+    case StrategyId::BsdfBounce: return SampleBsdfBounce(i);
+    case StrategyId::EmitterDirect: return SampleEmitterDirect(i);
+    }
+    return false;
+}
+
+bool Path::SampleSensorPosition(int i) {
+    if (i != 0) {
+        return false;
+    }
+    const ThinLensCamera& camera = context_->scene->camera;
+    const Vec2f u = camera.ApertureRadius() > 0 ? context_->sampler->Get2D() : Vec2f{0.5f, 0.5f};
+    Vertex& v = vertices_[0];
+    v.kind = Vertex::Kind::Sensor;
+    v.p = camera.SampleLens(u);
+    v.ng = camera.Forward();
+    v.shading = Frame::FromZ(camera.Forward());
+    v.uv = u;
+    v.material = v.emitter = v.shape = -1;
+    v.primitive = 0;
+    slots_[0].pdf = 1;
+    slots_[0].beta = Rgb(1);
+    return true;
+}
+
+bool Path::SampleSensorDirection(int i) {
+    if (i != 1 || vertices_[0].kind != Vertex::Kind::Sensor) {
+        return false;
+    }
+    const Slot& slot = slots_[1];
+    const Vec2f jitter{context_->pFilm.x - std::floor(context_->pFilm.x),
+                       context_->pFilm.y - std::floor(context_->pFilm.y)};
+    const Vec2f raster{static_cast<float>(slot.x) + jitter.x, static_cast<float>(slot.y) + jitter.y};
+    const CameraRay ray = context_->scene->camera.GenerateRay(raster, vertices_[0].uv);
+    const std::optional<SurfaceHit> hit =
+        context_->scene->raycaster.Intersect({ray.o, ray.d, ray.tMin, ray.tMax});
+    if (hit) {
+        vertices_[1] = SurfaceVertex(*hit, ray.o + ray.d * hit->t);
+    } else if (!context_->scene->emitterTable.Environments().empty()) {
+        vertices_[1] = EnvironmentVertex(ray.d);
+    } else {
+        return false;
+    }
+    slots_[1].pdf = 1;
+    slots_[1].beta = Rgb(1);
+    return true;
+}
+
+bool Path::Trace(int from, Vec3f w, Vertex* v) const {
+    const Vertex& a = vertices_[static_cast<size_t>(from)];
+    const Ray ray{OffsetRayOrigin(a.p, PointError(a.p), a.ng, w), w};
+    const std::optional<SurfaceHit> hit = context_->scene->raycaster.Intersect(ray);
+    if (hit) {
+        const Vec3f p = hit->kind == SurfaceHit::Kind::Triangle
+                            ? hit->p0 * (1 - hit->b1 - hit->b2) + hit->p1 * hit->b1
+                                  + hit->p2 * hit->b2
+                            : ray.o + ray.d * hit->t;
+        *v = SurfaceVertex(*hit, p);
+        return true;
+    }
+    if (!context_->scene->emitterTable.Environments().empty()) {
+        *v = EnvironmentVertex(w);
+        return true;
+    }
+    return false;
+}
+
+float Path::RouletteProbability(int i) const {
+    if (i - 1 < context_->rouletteDepth) {
+        return 1;
+    }
+    const Rgb beta = slots_[static_cast<size_t>(i - 1)].beta;
+    return std::min(0.95f, std::max({beta.r, beta.g, beta.b}));
+}
+
+bool Path::SampleBsdfBounce(int i) {
+    if (i < 2 || !Connectable(vertices_[static_cast<size_t>(i - 1)])) {
+        return false;
+    }
+    const Vertex& v = vertices_[static_cast<size_t>(i - 1)];
+    const Vertex& before = vertices_[static_cast<size_t>(i - 2)];
+    const float q = RouletteProbability(i);
+    if (q < 1 && !(context_->sampler->Get1D() < q)) {
+        return false;
+    }
+    const Bsdf bsdf = context_->scene->materials[static_cast<size_t>(v.material)].At(v.uv);
+    const Vec3f wo = v.shading.ToLocal(Normalize(before.p - v.p));
+    const std::optional<BsdfSample> s = SampleBsdfDirection(bsdf, wo, context_->sampler->Get2D());
+    if (!s || !(s->pdf > 0)) {
+        return false;
+    }
+    const Rgb f = bsdf.Eval(wo, s->wi);
+    if (f.IsBlack()) {
+        return false;
+    }
+    Vertex next;
+    if (!Trace(i - 1, v.shading.ToWorld(s->wi), &next)) {
+        return false;
+    }
+    float jacobian = 0;
+    Towards(v, next, &jacobian);
+    if (!(jacobian > 0)) {
+        return false;
+    }
+    vertices_[static_cast<size_t>(i)] = next;
+    Slot& slot = slots_[static_cast<size_t>(i)];
+    slot.pdf = q * s->pdf * jacobian;
+    slot.beta = slots_[static_cast<size_t>(i - 1)].beta * f * (std::abs(s->wi.z) / (q * s->pdf));
+    return true;
+}
+
+bool Path::SampleEmitterDirect(int i) {
+    if (i < 2 || !Connectable(vertices_[static_cast<size_t>(i - 1)])) {
+        return false;
+    }
+    const RenderScene& scene = *context_->scene;
+    float pmf = 0;
+    const std::optional<int> entry = scene.emitterTable.Sample(context_->sampler->Get1D(), &pmf);
+    const Vec2f u = context_->sampler->Get2D();
+    if (!entry || !(pmf > 0)) {
+        return false;
+    }
+    const EmissivePrimitive& e = scene.emitterTable.Entry(*entry);
+    Vertex next;
+    float pdf = 0;
+    if (e.shape < 0) {
+        next = EnvironmentVertex(UniformSphere(u));
+        pdf = pmf / (4 * kPi);
+    } else if (e.sphere) {
+        const Sphere sphere = *scene.raycaster.SphereShape(e.shape);
+        const Vec3f n = UniformSphere(u);
+        next = SurfaceVertex(scene.raycaster.SphereSurface(e.shape, n),
+                             sphere.center + n * sphere.radius);
+        pdf = pmf / e.area;
+    } else {
+        // Uniform in area: the square root folds the unit square onto the triangle.
+        const float s = std::sqrt(u.x);
+        const float b1 = 1 - s, b2 = u.y * s;
+        const SurfaceHit hit = scene.raycaster.TriangleSurface(e.shape, e.primitive, b1, b2);
+        next = SurfaceVertex(hit, hit.p0 * (1 - b1 - b2) + hit.p1 * b1 + hit.p2 * b2);
+        pdf = pmf / e.area;
+    }
+    if (!(pdf > 0)) {
+        return false;
+    }
+    const Vertex& v = vertices_[static_cast<size_t>(i - 1)];
+    const Vertex& before = vertices_[static_cast<size_t>(i - 2)];
+    vertices_[static_cast<size_t>(i)] = next;
+    Slot& slot = slots_[static_cast<size_t>(i)];
+    slot.pdf = pdf;
+    slot.beta = Rgb(0);
+
+    float jacobian = 0;
+    const Vec3f w = Towards(v, next, &jacobian);
+    const Bsdf bsdf = scene.materials[static_cast<size_t>(v.material)].At(v.uv);
+    const Vec3f wo = v.shading.ToLocal(Normalize(before.p - v.p));
+    const Vec3f wi = v.shading.ToLocal(w);
+    const Rgb beta =
+        slots_[static_cast<size_t>(i - 1)].beta * bsdf.Eval(wo, wi) * (std::abs(wi.z) * jacobian / pdf);
+    // The segment was not found by a ray: its visibility is part of the integrand, tested only
+    // where the rest of the contribution is not 0.
+    if (beta.IsBlack() || EmittedTowards(scene, next, v).IsBlack()) {
+        return true;
+    }
+    const bool visible =
+        next.kind == Vertex::Kind::Environment
+            ? !scene.raycaster.Occluded({OffsetRayOrigin(v.p, PointError(v.p), v.ng, w), w})
+            : Unoccluded(scene.raycaster, v.p, v.ng, next.p, next.ng);
+    if (visible) {
+        slot.beta = beta;
+    }
+    return true;
+}
+
+float Path::StrategyPdf(StrategyId strategy, int64_t index) const {
+    const int i = static_cast<int>(index);
+    if (i < 0 || i >= vertexCount_) {
+        return 0;
+    }
+    const Vertex& target = vertices_[static_cast<size_t>(i)];
+    switch (strategy) {
+    case StrategyId::SensorPosition: return i == 0 && target.kind == Vertex::Kind::Sensor ? 1.0f : 0.0f;
+    case StrategyId::SensorDirection:
+        return i == 1 && target.kind != Vertex::Kind::Sensor ? 1.0f : 0.0f;
+    case StrategyId::BsdfBounce: {
+        if (i < 2 || !Connectable(vertices_[static_cast<size_t>(i - 1)])
+            || target.kind == Vertex::Kind::Sensor) {
+            return 0;
+        }
+        const Vertex& v = vertices_[static_cast<size_t>(i - 1)];
+        const Vertex& before = vertices_[static_cast<size_t>(i - 2)];
+        float jacobian = 0;
+        const Vec3f w = Towards(v, target, &jacobian);
+        const Bsdf bsdf = context_->scene->materials[static_cast<size_t>(v.material)].At(v.uv);
+        const float pdf = BsdfDirectionPdf(bsdf, v.shading.ToLocal(Normalize(before.p - v.p)),
+                                           v.shading.ToLocal(w));
+        return RouletteProbability(i) * pdf * jacobian;
+    }
+    case StrategyId::EmitterDirect: {
+        if (i < 2 || !Connectable(vertices_[static_cast<size_t>(i - 1)])) {
+            return 0;
+        }
+        const EmitterTable& table = context_->scene->emitterTable;
+        if (target.kind == Vertex::Kind::Environment) {
+            float pmf = 0;
+            for (int entry : table.Environments()) {
+                pmf += table.EnvironmentPMF(table.Entry(entry).emitter);
+            }
+            return pmf / (4 * kPi);
+        }
+        return target.kind == Vertex::Kind::Surface && target.emitter >= 0
+                   ? table.AreaDensity(target.shape, target.primitive)
+                   : 0.0f;
+    }
+    }
+    return 0;
+}
+
+Combinations::Combinations(MisHeuristic heuristic, std::initializer_list<const Path*> paths) {
+    const int n = std::min(static_cast<int>(paths.size()), kMaxCandidates);
+    const Path* const* candidates = paths.begin();
+    std::array<float, kMaxCandidates> ratios{};
+    for (int i = 0; i < n; ++i) {
+        const Path& path = *candidates[i];
+        if (!path.Complete()) {
+            continue;
+        }
+        // ratios[j]: candidate j's density of this path over this candidate's own.
+        for (int j = 0; j < n; ++j) {
+            const Path& other = *candidates[j];
+            if (other.SlotCount() != path.SlotCount()) {
+                ratios[static_cast<size_t>(j)] = 0;
+                continue;
+            }
+            float r = 1;
+            for (int64_t k = 0; k < path.SlotCount() && r > 0; ++k) {
+                if (other.Strategy(k) != path.Strategy(k)) {
+                    const float own = path.SlotPdf(k);
+                    r = own > 0 ? r * (path.StrategyPdf(other.Strategy(k), k) / own) : 0.0f;
+                }
+            }
+            ratios[static_cast<size_t>(j)] = r;
+        }
+        ratios[static_cast<size_t>(i)] = 1;
+        const float weight =
+            MisWeight(heuristic, std::span<const float>(ratios.data(), static_cast<size_t>(n)),
+                      static_cast<size_t>(i));
+        items_[static_cast<size_t>(count_++)] = {&path, weight};
+    }
+}
+
+} // namespace aether::rt

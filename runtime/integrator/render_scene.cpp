@@ -1,0 +1,29 @@
+#include "integrator/render_scene.h"
+
+#include "scene/scene_error.h"
+
+namespace aether::rt {
+
+namespace {
+
+const SensorDesc& FirstSensor(const SceneDescription& scene) {
+    if (scene.sensors.empty()) {
+        throw SceneError({scene.file, 0}, "the scene has no <sensor> to render from");
+    }
+    return scene.sensors.front();
+}
+
+} // namespace
+
+RenderScene::RenderScene(SceneDescription scene)
+    : description(std::move(scene)), raycaster(description), textures(BuildTextures(description)),
+      materials(BuildMaterials(description, textures)), emitters(BuildEmitters(description)),
+      emitterTable(description, raycaster), camera(FirstSensor(description)),
+      width(FirstSensor(description).film.width), height(FirstSensor(description).film.height) {}
+
+std::unique_ptr<RenderScene> BuildRenderScene(SceneDescription scene) {
+    FirstSensor(scene);
+    return std::make_unique<RenderScene>(std::move(scene));
+}
+
+} // namespace aether::rt
