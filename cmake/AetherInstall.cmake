@@ -1,21 +1,22 @@
-# `cmake --install`: aethc, the standard library, the headers generated code compiles against,
-# and the package configuration, so that another project can
+# `cmake --install`: aethc and its renderer, the standard library, the headers generated code
+# compiles against, and the package configuration, so that another project can
 #   find_package(Aether REQUIRED)
 #   aeth_add_library(my_strategies SOURCES my.aeth)
 # Layout: bin/aethc, share/aether/stdlib/ (where an installed aethc looks for it),
-# include/aether/math/, lib/cmake/Aether/.
+# lib/aether/aether_render.so (loaded by `aethc render`), include/aether/ (every runtime header:
+# the integrators `aethc render` compiles may include any of them), lib/cmake/Aether/.
+# compiler/driver/CMakeLists.txt tells aethc the same relative paths.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 install(TARGETS aethc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS aether_render LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/aether)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/stdlib
     DESTINATION ${CMAKE_INSTALL_DATADIR}/aether
     FILES_MATCHING PATTERN "*.aeth" PATTERN "*.md")
-install(FILES
-        ${PROJECT_SOURCE_DIR}/runtime/math/kernel.h
-        ${PROJECT_SOURCE_DIR}/runtime/math/piecewise_constant.h
-        ${PROJECT_SOURCE_DIR}/runtime/math/vector.h
-    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aether/math)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aether
+    FILES_MATCHING PATTERN "*.h")
 
 set(AETHER_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Aether)
 set(AETHER_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/aether)

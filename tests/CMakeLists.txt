@@ -29,6 +29,7 @@ add_subdirectory(bsdf)
 add_subdirectory(endpoints)
 add_subdirectory(symbolic)
 add_subdirectory(stats)
+add_subdirectory(render_host)
 
 # aeth_add_library in a project of its own: builds, no-op rebuild, an edited import rebuilds.
 add_test(NAME cmake.aeth_add_library

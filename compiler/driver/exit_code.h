@@ -8,6 +8,7 @@ enum class ExitCode : int {
     UserError = 1,     // the input is wrong: diagnostics say where and why
     Usage = 2,         // the command line is wrong (unknown flag, bad value, missing argument)
     InternalError = 3, // a bug in aethc, reported on its own channel
+    Interrupted = 130, // stopped by SIGINT (128 + 2, as a shell reports it)
 };
 
 constexpr int ToInt(ExitCode code) {

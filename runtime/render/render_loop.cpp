@@ -31,6 +31,14 @@ public:
     ProgressBar(std::ostream& out, bool enabled, long long total)
         : out_(out), enabled_(enabled), total_(total) {}
 
+    // Ends the line of a bar that stopped short of 100%.
+    void Finish() {
+        std::lock_guard lock(mutex_);
+        if (enabled_ && shown_ >= 0 && shown_ < 100) {
+            out_ << "\n" << std::flush;
+        }
+    }
+
     void Advance() {
         const long long done = ++done_;
         if (!enabled_) {
@@ -63,13 +71,16 @@ bool RenderOptions::ProgressDefault() {
     return isatty(fileno(stderr)) != 0;
 }
 
-Image Render(const RenderOptions& options, const RadianceFunction& radiance, std::ostream& log,
+Image Render(const RenderOptions& options, const PixelRadianceFunction& radiance, std::ostream& log,
              RenderStats* stats) {
     const int w = options.width, h = options.height, tile = options.tileSize;
     Image image{w, h, 3, std::vector<float>(static_cast<std::size_t>(w) * h * 3)};
     const int tilesX = (w + tile - 1) / tile, tilesY = (h + tile - 1) / tile;
     ProgressBar progress(log, options.progress, static_cast<long long>(tilesX) * tilesY);
     tbb::combinable<EstimatorStats> perThread;
+    const auto cancelled = [&] {
+        return options.cancel && options.cancel->load(std::memory_order_relaxed);
+    };
 
     const int threads =
         options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
@@ -87,20 +98,24 @@ Image Render(const RenderOptions& options, const RadianceFunction& radiance, std
                 EstimatorStats& counts = perThread.local();
                 for (int ty = range.rows().begin(); ty != range.rows().end(); ++ty) {
                     for (int tx = range.cols().begin(); tx != range.cols().end(); ++tx) {
+                        if (cancelled()) {
+                            return;
+                        }
                         for (int y = ty * tile; y < Min(h, (ty + 1) * tile); ++y) {
                             for (int x = tx * tile; x < Min(w, (tx + 1) * tile); ++x) {
                                 Rgb sum(0);
-                                for (int s = 0; s < options.samplesPerPixel; ++s) {
-                                    sampler.StartPixelSample(x, y, static_cast<uint32_t>(s));
+                                int taken = 0;
+                                for (; taken < options.samplesPerPixel && !cancelled(); ++taken) {
+                                    sampler.StartPixelSample(x, y, static_cast<uint32_t>(taken));
                                     const Vec2f jitter = sampler.Get2D();
                                     const Vec2f pFilm{static_cast<float>(x) + jitter.x,
                                                       static_cast<float>(y) + jitter.y};
                                     // The radiance function returns an estimate already;
                                     // Estimate with p = 1 only drops non-finite ones.
-                                    sum += Estimate(radiance(pFilm, sampler), 1, counts);
+                                    sum += Estimate(radiance(x, y, pFilm, sampler), 1, counts);
                                 }
                                 float* p = &image.pixels[(static_cast<std::size_t>(y) * w + x) * 3];
-                                const Rgb mean = sum / static_cast<float>(options.samplesPerPixel);
+                                const Rgb mean = taken > 0 ? sum / static_cast<float>(taken) : sum;
                                 p[0] = mean.r;
                                 p[1] = mean.g;
                                 p[2] = mean.b;
@@ -120,18 +135,38 @@ Image Render(const RenderOptions& options, const RadianceFunction& radiance, std
     result.threads = threads;
     perThread.combine_each([&](const EstimatorStats& s) { result.estimator += s; });
     result.samples = result.estimator.samples;
-    char line[256];
-    std::snprintf(line, sizeof line,
-                  "rendered %dx%d, %d spp, %d threads in %.3f s (%.2f M samples/s, %llu "
-                  "non-finite dropped)\n",
-                  w, h, options.samplesPerPixel, threads, seconds,
-                  seconds > 0 ? static_cast<double>(result.samples) / seconds * 1e-6 : 0.0,
-                  static_cast<unsigned long long>(result.estimator.nonFinite));
+    const uint64_t all = static_cast<uint64_t>(w) * static_cast<uint64_t>(h)
+                         * static_cast<uint64_t>(options.samplesPerPixel);
+    result.cancelled = result.samples < all;
+    progress.Finish();
+    char line[320];
+    const double rate = seconds > 0 ? static_cast<double>(result.samples) / seconds * 1e-6 : 0.0;
+    const auto nonFinite = static_cast<unsigned long long>(result.estimator.nonFinite);
+    if (result.cancelled) {
+        std::snprintf(line, sizeof line,
+                      "cancelled %dx%d, %d spp, %d threads after %.3f s with %.1f%% of the "
+                      "samples (%.2f M samples/s, %llu non-finite dropped)\n",
+                      w, h, options.samplesPerPixel, threads, seconds,
+                      all > 0 ? 100.0 * static_cast<double>(result.samples) / all : 0.0, rate,
+                      nonFinite);
+    } else {
+        std::snprintf(line, sizeof line,
+                      "rendered %dx%d, %d spp, %d threads in %.3f s (%.2f M samples/s, %llu "
+                      "non-finite dropped)\n",
+                      w, h, options.samplesPerPixel, threads, seconds, rate, nonFinite);
+    }
     log << line;
     if (stats) {
         *stats = result;
     }
     return image;
+}
+
+Image Render(const RenderOptions& options, const RadianceFunction& radiance, std::ostream& log,
+             RenderStats* stats) {
+    return Render(
+        options, [&](int, int, Vec2f pFilm, Sampler& sampler) { return radiance(pFilm, sampler); },
+        log, stats);
 }
 
 } // namespace aether::rt

@@ -10,6 +10,7 @@
 #include "math/vector.h"
 #include "sampler/sampler.h"
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
@@ -29,6 +30,10 @@ struct RenderOptions {
     // stderr is a terminal, so logs and CI output stay clean.
     bool progress = false;
     static bool ProgressDefault();
+    // When set (by a signal handler, say) the render stops: every pixel after the sample in
+    // progress, tiles not started at once. The image then holds the mean of the samples each
+    // pixel got, black where it got none.
+    const std::atomic<bool>* cancel = nullptr;
 };
 
 struct RenderStats {
@@ -36,13 +41,19 @@ struct RenderStats {
     uint64_t samples = 0;
     int threads = 0;
     EstimatorStats estimator; // samples dropped as non-finite
+    bool cancelled = false;   // stopped by RenderOptions::cancel before every sample was taken
 };
 
 // Radiance arriving through film position pFilm (pixels, origin top-left), drawing further
 // uniforms from the sampler. Called concurrently; it must not allocate.
 using RadianceFunction = std::function<Rgb(Vec2f pFilm, Sampler& sampler)>;
+// The same for a film position inside pixel (x, y), given as well: compiled integrators take
+// it, and it cannot be recovered from pFilm (x + a jitter just below 1 rounds up to x + 1).
+using PixelRadianceFunction = std::function<Rgb(int x, int y, Vec2f pFilm, Sampler& sampler)>;
 
 // Renders the image (RGB, row by row from the top) and writes the one-line summary to `log`.
+Image Render(const RenderOptions& options, const PixelRadianceFunction& radiance, std::ostream& log,
+             RenderStats* stats = nullptr);
 Image Render(const RenderOptions& options, const RadianceFunction& radiance, std::ostream& log,
              RenderStats* stats = nullptr);
 

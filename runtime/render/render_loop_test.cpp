@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -114,4 +115,45 @@ TEST_CASE("a render reports itself in one summary line and no progress bar when 
     std::ostringstream withBar;
     Render(options, Radiance, withBar);
     CHECK(withBar.str().find("100%") != std::string::npos);
+}
+
+TEST_CASE("a cancelled render stops, keeping the mean of the samples each pixel got", "[render]") {
+    RenderOptions options;
+    options.width = 8;
+    options.height = 8;
+    options.samplesPerPixel = 4;
+    options.tileSize = 4;
+    options.threads = 1;
+    std::atomic<bool> cancel{false};
+    options.cancel = &cancel;
+    int calls = 0;
+    std::ostringstream log;
+    RenderStats stats;
+    // Cancelled in the middle of the 26th pixel: 25 pixels have all their samples, one has
+    // two of four, the rest none.
+    const Image image = Render(
+        options,
+        [&](int x, int y, Vec2f, Sampler&) {
+            cancel = ++calls == 102;
+            return Rgb(1, static_cast<float>(x), static_cast<float>(y));
+        },
+        log, &stats);
+    CHECK(stats.cancelled);
+    CHECK(stats.samples == 102);
+    int lit = 0;
+    for (int y = 0; y < 8; ++y) {
+        for (int x = 0; x < 8; ++x) {
+            const float* p = &image.pixels[(static_cast<size_t>(y) * 8 + x) * 3];
+            if (p[0] == 0) {
+                CHECK((p[1] == 0 && p[2] == 0));
+                continue;
+            }
+            ++lit;
+            CHECK(p[0] == 1);
+            CHECK(p[1] == static_cast<float>(x));
+            CHECK(p[2] == static_cast<float>(y));
+        }
+    }
+    CHECK(lit == 26);
+    CHECK(log.str().rfind("cancelled 8x8, 4 spp, 1 threads after ", 0) == 0);
 }

@@ -19,6 +19,8 @@ for var in ("ASAN_OPTIONS", "UBSAN_OPTIONS", "HOME", "TMPDIR"):
         config.environment[var] = os.environ[var]
 # Diagnostics must not depend on the terminal the suite happens to run in.
 config.environment["NO_COLOR"] = "1"
+# Integrators that `aethc render` compiles are cached in the build tree, not the user's home.
+config.environment["XDG_CACHE_HOME"] = os.path.join(config.test_exec_root, "cache")
 
 tools = os.path.join(config.test_source_root, "tools")
 config.substitutions.append(("%aethc", os.path.join(config.aether_bin_dir, "aethc")))

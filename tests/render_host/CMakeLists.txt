@@ -1,0 +1,19 @@
+# The renderer's side of `aethc render`, tested with a hand-written integrator plugin
+# (plugins/constant.cpp) through the renderer module aethc loads: images, errors, the cache,
+# SIGINT. Compiled integrators go into a cache inside the build tree, not the user's home.
+add_executable(render-plugin render_plugin.cpp)
+target_link_libraries(render-plugin PRIVATE aether_driver aether_warnings)
+add_dependencies(render-plugin aether_render)
+
+set(aether_render_host_env "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache")
+add_test(NAME render_host.plugin_renders
+    COMMAND ${AETHER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/render_test.py
+            $<TARGET_FILE:render-plugin> ${CMAKE_CURRENT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/render)
+add_test(NAME render_host.plugin_interrupted
+    COMMAND ${AETHER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.py
+            ${CMAKE_CURRENT_BINARY_DIR}/interrupted --ready-marker "constant: first sample" --
+            $<TARGET_FILE:render-plugin> ${CMAKE_CURRENT_SOURCE_DIR}/plugins/constant.cpp
+            --scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/slow.xml)
+set_tests_properties(render_host.plugin_renders render_host.plugin_interrupted
+    PROPERTIES ENVIRONMENT "${aether_render_host_env}")
