@@ -83,8 +83,8 @@ struct Density {
     }
     float operator()(const TwoSidedBsdf& b) const {
         const bool back = wo.z < 0;
-        const Density side = back ? Density{{wo.x, wo.y, -wo.z}, {wi.x, wi.y, -wi.z}}
-                                  : Density{wo, wi};
+        const Density side =
+            back ? Density{{wo.x, wo.y, -wo.z}, {wi.x, wi.y, -wi.z}} : Density{wo, wi};
         return std::visit(side, b.Side(back));
     }
     template <class B>

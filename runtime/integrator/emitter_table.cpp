@@ -41,8 +41,8 @@ EmitterTable::EmitterTable(const SceneDescription& scene, const SceneRaycaster& 
         const TriangleMesh& mesh = raycaster.Mesh(static_cast<int>(s));
         for (size_t t = 0; t < mesh.triangles.size(); ++t) {
             const float area = TriangleArea(mesh, mesh.triangles[t]);
-            entries_.push_back({emitter, static_cast<int>(s), static_cast<uint32_t>(t), area,
-                                false});
+            entries_.push_back(
+                {emitter, static_cast<int>(s), static_cast<uint32_t>(t), area, false});
             weights.push_back(w * area);
         }
     }
@@ -87,9 +87,8 @@ float EmitterTable::ShapePMF(int shape, uint32_t primitive) const {
     if (first < 0) {
         return 0;
     }
-    const int entry = entries_[static_cast<size_t>(first)].sphere
-                          ? first
-                          : first + static_cast<int>(primitive);
+    const int entry =
+        entries_[static_cast<size_t>(first)].sphere ? first : first + static_cast<int>(primitive);
     return table_->DiscretePMF(entry);
 }
 
@@ -99,10 +98,8 @@ float EmitterTable::AreaDensity(int shape, uint32_t primitive) const {
         return 0;
     }
     const int first = shapeFirstEntry_[static_cast<size_t>(shape)];
-    const EmissivePrimitive& e =
-        entries_[static_cast<size_t>(entries_[static_cast<size_t>(first)].sphere
-                                         ? first
-                                         : first + static_cast<int>(primitive))];
+    const EmissivePrimitive& e = entries_[static_cast<size_t>(
+        entries_[static_cast<size_t>(first)].sphere ? first : first + static_cast<int>(primitive))];
     return e.area > 0 ? pmf / e.area : 0.0f;
 }
 

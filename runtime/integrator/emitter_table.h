@@ -16,10 +16,10 @@
 namespace aether::rt {
 
 struct EmissivePrimitive {
-    int emitter = -1;        // index into SceneDescription::emitters
-    int shape = -1;          // the shape it lies on; -1 for an environment
-    uint32_t primitive = 0;  // the triangle within the shape's mesh (0 for a sphere)
-    float area = 0;          // 0 for an environment
+    int emitter = -1;       // index into SceneDescription::emitters
+    int shape = -1;         // the shape it lies on; -1 for an environment
+    uint32_t primitive = 0; // the triangle within the shape's mesh (0 for a sphere)
+    float area = 0;         // 0 for an environment
     bool sphere = false;
 };
 

@@ -137,10 +137,14 @@ Rgb Path::Contribution() const {
 
 bool Path::SampleSlot(int i) {
     switch (slots_[static_cast<size_t>(i)].strategy) {
-    case StrategyId::SensorPosition: return SampleSensorPosition(i);
-    case StrategyId::SensorDirection: return SampleSensorDirection(i);
-    case StrategyId::BsdfBounce: return SampleBsdfBounce(i);
-    case StrategyId::EmitterDirect: return SampleEmitterDirect(i);
+    case StrategyId::SensorPosition:
+        return SampleSensorPosition(i);
+    case StrategyId::SensorDirection:
+        return SampleSensorDirection(i);
+    case StrategyId::BsdfBounce:
+        return SampleBsdfBounce(i);
+    case StrategyId::EmitterDirect:
+        return SampleEmitterDirect(i);
     }
     return false;
 }
@@ -171,7 +175,8 @@ bool Path::SampleSensorDirection(int i) {
     const Slot& slot = slots_[1];
     const Vec2f jitter{context_->pFilm.x - std::floor(context_->pFilm.x),
                        context_->pFilm.y - std::floor(context_->pFilm.y)};
-    const Vec2f raster{static_cast<float>(slot.x) + jitter.x, static_cast<float>(slot.y) + jitter.y};
+    const Vec2f raster{static_cast<float>(slot.x) + jitter.x,
+                       static_cast<float>(slot.y) + jitter.y};
     const CameraRay ray = context_->scene->camera.GenerateRay(raster, vertices_[0].uv);
     const std::optional<SurfaceHit> hit =
         context_->scene->raycaster.Intersect({ray.o, ray.d, ray.tMin, ray.tMax});
@@ -192,10 +197,10 @@ bool Path::Trace(int from, Vec3f w, Vertex* v) const {
     const Ray ray{OffsetRayOrigin(a.p, PointError(a.p), a.ng, w), w};
     const std::optional<SurfaceHit> hit = context_->scene->raycaster.Intersect(ray);
     if (hit) {
-        const Vec3f p = hit->kind == SurfaceHit::Kind::Triangle
-                            ? hit->p0 * (1 - hit->b1 - hit->b2) + hit->p1 * hit->b1
-                                  + hit->p2 * hit->b2
-                            : ray.o + ray.d * hit->t;
+        const Vec3f p =
+            hit->kind == SurfaceHit::Kind::Triangle
+                ? hit->p0 * (1 - hit->b1 - hit->b2) + hit->p1 * hit->b1 + hit->p2 * hit->b2
+                : ray.o + ray.d * hit->t;
         *v = SurfaceVertex(*hit, p);
         return true;
     }
@@ -296,8 +301,8 @@ bool Path::SampleEmitterDirect(int i) {
     const Bsdf bsdf = scene.materials[static_cast<size_t>(v.material)].At(v.uv);
     const Vec3f wo = v.shading.ToLocal(Normalize(before.p - v.p));
     const Vec3f wi = v.shading.ToLocal(w);
-    const Rgb beta =
-        slots_[static_cast<size_t>(i - 1)].beta * bsdf.Eval(wo, wi) * (std::abs(wi.z) * jacobian / pdf);
+    const Rgb beta = slots_[static_cast<size_t>(i - 1)].beta * bsdf.Eval(wo, wi)
+                     * (std::abs(wi.z) * jacobian / pdf);
     // The segment was not found by a ray: its visibility is part of the integrand, tested only
     // where the rest of the contribution is not 0.
     if (beta.IsBlack() || EmittedTowards(scene, next, v).IsBlack()) {
@@ -320,7 +325,8 @@ float Path::StrategyPdf(StrategyId strategy, int64_t index) const {
     }
     const Vertex& target = vertices_[static_cast<size_t>(i)];
     switch (strategy) {
-    case StrategyId::SensorPosition: return i == 0 && target.kind == Vertex::Kind::Sensor ? 1.0f : 0.0f;
+    case StrategyId::SensorPosition:
+        return i == 0 && target.kind == Vertex::Kind::Sensor ? 1.0f : 0.0f;
     case StrategyId::SensorDirection:
         return i == 1 && target.kind != Vertex::Kind::Sensor ? 1.0f : 0.0f;
     case StrategyId::BsdfBounce: {
@@ -355,6 +361,33 @@ float Path::StrategyPdf(StrategyId strategy, int64_t index) const {
     }
     }
     return 0;
+}
+
+std::string UnsupportedScene(const RenderScene& scene, std::span<const StrategyId> strategies) {
+    const auto uses = [&](StrategyId s) {
+        return std::find(strategies.begin(), strategies.end(), s) != strategies.end();
+    };
+    const SceneDescription& d = scene.description;
+    if (uses(StrategyId::BsdfBounce) || uses(StrategyId::EmitterDirect)) {
+        for (const ShapeDesc& shape : d.shapes) {
+            if (shape.bsdf < 0) {
+                continue;
+            }
+            const BsdfDesc& bsdf = d.bsdfs[static_cast<size_t>(shape.bsdf)];
+            if (!SupportsSampling(scene.materials[static_cast<size_t>(shape.bsdf)].At({0, 0}))) {
+                return bsdf.where.ToString() + ": this material has no sampling strategy in the "
+                       + "runtime yet (supported: diffuse, roughconductor, and twosided of them)";
+            }
+        }
+    }
+    if (uses(StrategyId::EmitterDirect)) {
+        for (const EmitterDesc& e : d.emitters) {
+            if (e.type == EmitterDesc::Type::Point) {
+                return e.where.ToString() + ": point lights are not sampled by emitter_direct yet";
+            }
+        }
+    }
+    return {};
 }
 
 Combinations::Combinations(MisHeuristic heuristic, std::initializer_list<const Path*> paths) {

@@ -20,6 +20,8 @@
 #include <array>
 #include <cstdint>
 #include <initializer_list>
+#include <span>
+#include <string>
 
 namespace aether::rt {
 
@@ -27,7 +29,8 @@ namespace aether::rt {
 enum class StrategyId : uint8_t {
     SensorPosition,  // a point on the lens
     SensorDirection, // the ray through the film position of pixel (x, y), to its first hit
-    BsdfBounce,      // a direction from the BSDF at the last vertex (with Russian roulette), to its first hit
+    BsdfBounce,      // a direction from the BSDF at the last vertex (with Russian roulette), to its
+                     // first hit
     EmitterDirect,   // a point on an emitter chosen by power, for the last vertex to connect to
 };
 
@@ -98,6 +101,10 @@ private:
     std::array<Slot, kCapacity> slots_;
     std::array<Vertex, kCapacity> vertices_;
 };
+
+// Why the strategies cannot render the scene (a material without a sampling strategy, a
+// point light for direct sampling), empty when they can.
+std::string UnsupportedScene(const RenderScene& scene, std::span<const StrategyId> strategies);
 
 // A candidate of combine<h>(...): one of the paths and its MIS weight.
 struct Combination {

@@ -75,9 +75,9 @@ private:
 
     EmbreeRaycaster raycaster_;
     std::vector<TriangleMesh> meshes_;
-    std::vector<int> shapeMesh_;       // per shape: index into meshes_ or -1
+    std::vector<int> shapeMesh_;          // per shape: index into meshes_ or -1
     std::vector<uint32_t> shapeGeometry_; // per shape: its Embree geometry id
-    std::vector<Geometry> geometries_; // indexed by Embree geometry id
+    std::vector<Geometry> geometries_;    // indexed by Embree geometry id
     size_t triangleCount_ = 0, sphereCount_ = 0;
     Bounds3f bounds_;
 };

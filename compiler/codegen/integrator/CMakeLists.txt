@@ -1,4 +1,7 @@
 # The integrator backend: integrators (syntax trees checked by sema) to plugin C++ source.
 aether_add_library(aether_codegen_integrator
-    SOURCES integrator_emitter.cpp
+    SOURCES
+        cpp_names.cpp
+        runtime_strategies.cpp
+        integrator_emitter.cpp
     DEPENDS aether_frontend aether_sema)

@@ -1,10 +1,624 @@
 #include "codegen/integrator/integrator_emitter.h"
 
+#include "codegen/integrator/cpp_names.h"
+#include "codegen/integrator/runtime_strategies.h"
+
+#include <map>
+#include <set>
+#include <sstream>
+#include <vector>
+
 namespace aether::codegen {
 
-std::optional<std::string> EmitIntegratorPlugin(const sema::Program&, std::string_view,
-                                                frontend::DiagnosticEngine&) {
+namespace {
+
+using namespace frontend;
+
+// Thrown at the first construct the back end does not translate; reported once, at its source.
+struct Unsupported {
+    SourceRange range;
+    std::string message;
+};
+
+struct Scope {
+    std::set<std::string> names;
+};
+
+class Emitter {
+public:
+    Emitter(const sema::Program& program, const sema::LoadedModule& module,
+            const IntegratorItem& integrator)
+        : program_(program), module_(module), integrator_(integrator) {}
+
+    std::string Emit();
+
+private:
+    // ------------------------------------------------------------------ names and scopes
+    void Declare(const std::string& name) { scopes_.back().names.insert(name); }
+    bool IsLocal(const std::string& name) const {
+        for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
+            if (it->names.count(name)) {
+                return true;
+            }
+        }
+        return false;
+    }
+    bool IsParameter(const std::string& name) const {
+        for (const Parameter& p : integrator_.parameters) {
+            if (p.name.name == name) {
+                return true;
+            }
+        }
+        return false;
+    }
+    // The runtime strategy an `extern strategy` of the program names, none when the name is
+    // not one; an error when it is extern but not the runtime's.
+    std::optional<RuntimeStrategy> StrategyNamed(const NameExpr& name) const;
+    const FunctionItem* FunctionNamed(const std::string& name) const;
+
+    // ------------------------------------------------------------------ expressions
+    std::string Expression(const Expr& e);
+    std::string Call(const CallExpr& call);
+    std::string MethodCall(const MemberExpr& member, const CallExpr& call);
+    std::string IfExpression(const IfExpr& e);
+    std::optional<std::string> IntegrandOf(const Expr& e);
+    std::optional<std::string> Contribution(const Expr& numerator, const Expr& denominator);
+    std::string Block(const frontend::Block& block, int indent);
+
+    // ------------------------------------------------------------------ statements
+    void Statement(const Stmt& s, int indent, std::ostringstream& out);
+    void Body(const frontend::Block& block, int indent, std::ostringstream& out);
+    void For(const ForStmt& s, int indent, std::ostringstream& out);
+
+    std::string Function(const FunctionItem& f, bool isPixel);
+    std::string TypeName(const TypeRef* type, SourceRange where) const;
+    double DefaultValue(const Parameter& p) const;
+
+    static std::string Indent(int n) { return std::string(4 * static_cast<size_t>(n), ' '); }
+
+    const sema::Program& program_;
+    const sema::LoadedModule& module_;
+    const IntegratorItem& integrator_;
+    std::vector<Scope> scopes_;
+    std::set<RuntimeStrategy> used_;
+    int temporaries_ = 0;
+};
+
+std::optional<RuntimeStrategy> Emitter::StrategyNamed(const NameExpr& name) const {
+    if (IsLocal(name.name) || IsParameter(name.name)) {
+        return std::nullopt;
+    }
+    for (const auto& m : program_.modules) {
+        for (const ItemPtr& item : m->ast.items) {
+            const auto* ext = item->As<ExternItem>();
+            if (!ext || !ext->isStrategy || ext->name.name != name.name) {
+                continue;
+            }
+            if (const std::optional<RuntimeStrategy> s = FindRuntimeStrategy(name.name)) {
+                return s;
+            }
+            throw Unsupported{name.range, "extern strategy '" + name.name
+                                              + "' has no implementation in the runtime"};
+        }
+    }
     return std::nullopt;
+}
+
+const FunctionItem* Emitter::FunctionNamed(const std::string& name) const {
+    for (const auto& f : integrator_.functions) {
+        if (f->name.name == name) {
+            return f.get();
+        }
+    }
+    for (const ItemPtr& item : module_.ast.items) {
+        if (const auto* f = item->As<FunctionItem>(); f && f->name.name == name) {
+            return f;
+        }
+    }
+    return nullptr;
+}
+
+std::string Emitter::Expression(const Expr& e) {
+    switch (e.kind) {
+    case ExprKind::IntLiteral:
+        return "int64_t{" + std::to_string(e.As<IntLiteralExpr>()->value) + "}";
+    case ExprKind::FloatLiteral:
+        return FloatSpelling(e.As<FloatLiteralExpr>()->spelling);
+    case ExprKind::BoolLiteral:
+        return e.As<BoolLiteralExpr>()->value ? "true" : "false";
+    case ExprKind::Name: {
+        const auto& name = *e.As<NameExpr>();
+        if (IsLocal(name.name)) {
+            return CppName(name.name);
+        }
+        if (IsParameter(name.name)) {
+            return "params." + CppName(name.name);
+        }
+        if (name.name == "pi") {
+            return "std::numbers::pi_v<float>";
+        }
+        throw Unsupported{name.range, "'" + name.name + "' cannot be used as a value here"};
+    }
+    case ExprKind::Unary: {
+        const auto& u = *e.As<UnaryExpr>();
+        return std::string(u.op == UnaryOp::Not ? "!" : "-") + "(" + Expression(*u.operand) + ")";
+    }
+    case ExprKind::Binary: {
+        const auto& b = *e.As<BinaryExpr>();
+        if (b.op == BinaryOp::Div) {
+            if (const std::optional<std::string> c = Contribution(*b.lhs, *b.rhs)) {
+                return *c;
+            }
+        }
+        return "(" + Expression(*b.lhs) + " " + Spelling(b.op) + " " + Expression(*b.rhs) + ")";
+    }
+    case ExprKind::Call:
+        return Call(*e.As<CallExpr>());
+    case ExprKind::Member: {
+        const auto& m = *e.As<MemberExpr>();
+        if (m.member.name == "weight") {
+            return Expression(*m.base) + ".weight";
+        }
+        if (m.member.name == "path") {
+            return "(*" + Expression(*m.base) + ".path)";
+        }
+        throw Unsupported{m.member.range,
+                          "member '" + m.member.name + "' is not available in integrators yet"};
+    }
+    case ExprKind::If:
+        return IfExpression(*e.As<IfExpr>());
+    default:
+        break;
+    }
+    throw Unsupported{e.range,
+                      std::string("this ") + Name(e.kind)
+                          + " expression is not translated by the integrator back end yet"};
+}
+
+// The path P of `integrand(P)`, spelled as C++.
+std::optional<std::string> Emitter::IntegrandOf(const Expr& e) {
+    const auto* call = e.As<CallExpr>();
+    const auto* callee = call ? call->callee->As<NameExpr>() : nullptr;
+    if (!callee || callee->name != "integrand" || call->arguments.size() != 1) {
+        return std::nullopt;
+    }
+    return Expression(*call->arguments[0].value);
+}
+
+// integrand(P) / P.pdf(), also as a factor of a product (w * integrand(P) / P.pdf()): the
+// path's contribution, which the runtime forms from its memoized throughput instead of
+// multiplying the density in and dividing it out again.
+std::optional<std::string> Emitter::Contribution(const Expr& numerator, const Expr& denominator) {
+    const auto* pdf = denominator.As<CallExpr>();
+    const auto* member = pdf ? pdf->callee->As<MemberExpr>() : nullptr;
+    if (!member || member->member.name != "pdf" || !pdf->arguments.empty()) {
+        return std::nullopt;
+    }
+    const std::string path = Expression(*member->base);
+    if (IntegrandOf(numerator) == path) {
+        return "(" + path + ").Contribution()";
+    }
+    const auto* product = numerator.As<BinaryExpr>();
+    if (!product || product->op != BinaryOp::Mul) {
+        return std::nullopt;
+    }
+    if (IntegrandOf(*product->rhs) == path) {
+        return "(" + Expression(*product->lhs) + " * (" + path + ").Contribution())";
+    }
+    if (IntegrandOf(*product->lhs) == path) {
+        return "((" + path + ").Contribution() * " + Expression(*product->rhs) + ")";
+    }
+    return std::nullopt;
+}
+
+std::string Emitter::IfExpression(const IfExpr& e) {
+    if (!e.thenBlock->statements.empty() || !e.elseBlock || !e.elseBlock->statements.empty()
+        || !e.thenBlock->tail || !e.elseBlock->tail) {
+        throw Unsupported{e.range, "an if-expression with statements in its branches is not "
+                                   "translated by the integrator back end yet"};
+    }
+    return "(" + Expression(*e.condition) + " ? " + Expression(*e.thenBlock->tail) + " : "
+           + Expression(*e.elseBlock->tail) + ")";
+}
+
+std::string Emitter::Call(const CallExpr& call) {
+    std::vector<std::string> args;
+    for (const Argument& a : call.arguments) {
+        if (a.name) {
+            throw Unsupported{a.name->range,
+                              "named arguments are not translated in integrators yet"};
+        }
+    }
+    if (const auto* member = call.callee->As<MemberExpr>()) {
+        return MethodCall(*member, call);
+    }
+    const auto* callee = call.callee->As<NameExpr>();
+    if (!callee) {
+        throw Unsupported{call.range, "only named functions can be called in integrators"};
+    }
+    const std::string& name = callee->name;
+    for (const Argument& a : call.arguments) {
+        args.push_back(Expression(*a.value));
+    }
+    const auto joined = [&] {
+        std::string s;
+        for (size_t i = 0; i < args.size(); ++i) {
+            s += (i ? ", " : "") + args[i];
+        }
+        return s;
+    };
+    if (const FunctionItem* f = FunctionNamed(name)) {
+        return CppName(f->name.name) + "(params, context" + (args.empty() ? "" : ", ") + joined()
+               + ")";
+    }
+    if (name == "Path" && args.empty()) {
+        return "aether::rt::Path(context)";
+    }
+    if (name == "rgb") {
+        if (args.size() == 1) {
+            return "aether::rt::Rgb(static_cast<float>(" + args[0] + "))";
+        }
+        return "aether::rt::Rgb{static_cast<float>(" + args[0] + "), static_cast<float>(" + args[1]
+               + "), static_cast<float>(" + args[2] + ")}";
+    }
+    if (name == "integrand" && args.size() == 1) {
+        return "(" + args[0] + ").Integrand()";
+    }
+    if (name == "float" && args.size() == 1) {
+        return "static_cast<float>(" + args[0] + ")";
+    }
+    if (name == "int" && args.size() == 1) {
+        return "static_cast<int64_t>(" + args[0] + ")";
+    }
+    static const std::set<std::string> kMath = {"sqrt", "exp", "log", "sin", "cos",
+                                                "tan",  "abs", "min", "max", "pow"};
+    if (kMath.count(name)) {
+        return "std::" + name + "(" + joined() + ")";
+    }
+    throw Unsupported{callee->range,
+                      "'" + name + "' is not translated by the integrator back end yet"};
+}
+
+std::string Emitter::MethodCall(const MemberExpr& member, const CallExpr& call) {
+    const std::string base = Expression(*member.base);
+    const std::string& m = member.member.name;
+    std::vector<std::string> args;
+    // append's first argument is a strategy, not a value.
+    for (size_t i = m == "append" ? 1 : 0; i < call.arguments.size(); ++i) {
+        args.push_back(Expression(*call.arguments[i].value));
+    }
+    if (m == "append") {
+        const auto* strategy =
+            call.arguments.empty() ? nullptr : call.arguments[0].value->As<NameExpr>();
+        const std::optional<RuntimeStrategy> s = strategy ? StrategyNamed(*strategy) : std::nullopt;
+        if (!s) {
+            throw Unsupported{call.range, "append takes a strategy the runtime implements (see "
+                                          "stdlib/path/strategies.aeth)"};
+        }
+        used_.insert(*s);
+        std::string out = base + ".Append(" + RuntimeStrategyEnumerator(*s);
+        for (const std::string& a : args) {
+            out += ", " + a;
+        }
+        return out + ")";
+    }
+    static const std::map<std::string, std::string> kMethods = {
+        {"sample", "Sample"}, {"pdf", "Pdf"}, {"size", "Size"}, {"slice", "Slice"}};
+    const auto it = kMethods.find(m);
+    if (it == kMethods.end()) {
+        throw Unsupported{member.member.range,
+                          "'" + m + "' is not translated by the integrator back end yet"};
+    }
+    std::string out = base + "." + it->second + "(";
+    for (size_t i = 0; i < args.size(); ++i) {
+        out += (i ? ", " : "") + args[i];
+    }
+    return out + ")";
+}
+
+void Emitter::Body(const frontend::Block& block, int indent, std::ostringstream& out) {
+    scopes_.emplace_back();
+    for (const StmtPtr& s : block.statements) {
+        Statement(*s, indent, out);
+    }
+    if (block.tail) {
+        throw Unsupported{block.tail->range, "a block's value is only allowed in if-expressions"};
+    }
+    scopes_.pop_back();
+}
+
+void Emitter::Statement(const Stmt& s, int indent, std::ostringstream& out) {
+    const std::string pad = Indent(indent);
+    switch (s.kind) {
+    case StmtKind::Let: {
+        const auto& let = *s.As<LetStmt>();
+        if (!let.binding.name) {
+            throw Unsupported{let.range, "tuple bindings are not translated in integrators yet"};
+        }
+        const std::string value = Expression(*let.value);
+        Declare(let.binding.name->name);
+        out << pad << "const auto " << CppName(let.binding.name->name) << " = " << value << ";\n";
+        return;
+    }
+    case StmtKind::Var: {
+        const auto& var = *s.As<VarStmt>();
+        const std::string value = Expression(*var.value);
+        Declare(var.name.name);
+        out << pad << "auto " << CppName(var.name.name) << " = " << value << ";\n";
+        return;
+    }
+    case StmtKind::Assign: {
+        const auto& a = *s.As<AssignStmt>();
+        out << pad << Expression(*a.target) << " " << Spelling(a.op) << " " << Expression(*a.value)
+            << ";\n";
+        return;
+    }
+    case StmtKind::If: {
+        const auto& i = *s.As<IfStmt>();
+        out << pad << "if (" << Expression(*i.condition) << ") {\n";
+        Body(*i.thenBlock, indent + 1, out);
+        out << pad << "}";
+        if (i.elseBranch) {
+            out << " else {\n";
+            Statement(*i.elseBranch, indent + 1, out);
+            out << pad << "}";
+        }
+        out << "\n";
+        return;
+    }
+    case StmtKind::While: {
+        const auto& w = *s.As<WhileStmt>();
+        out << pad << "while (" << Expression(*w.condition) << ") {\n";
+        Body(*w.body, indent + 1, out);
+        out << pad << "}\n";
+        return;
+    }
+    case StmtKind::For:
+        For(*s.As<ForStmt>(), indent, out);
+        return;
+    case StmtKind::Return: {
+        const auto& r = *s.As<ReturnStmt>();
+        out << pad << "return" << (r.value ? " " + Expression(*r.value) : "") << ";\n";
+        return;
+    }
+    case StmtKind::Break:
+        out << pad << "break;\n";
+        return;
+    case StmtKind::Continue:
+        out << pad << "continue;\n";
+        return;
+    case StmtKind::Expr:
+        out << pad << Expression(*s.As<ExprStmt>()->expr) << ";\n";
+        return;
+    case StmtKind::Block:
+        out << pad << "{\n";
+        Body(*s.As<BlockStmt>()->block, indent + 1, out);
+        out << pad << "}\n";
+        return;
+    }
+}
+
+void Emitter::For(const ForStmt& s, int indent, std::ostringstream& out) {
+    const std::string pad = Indent(indent);
+    const std::string var = CppName(s.variable.name);
+    if (s.end) {
+        // The bounds are evaluated once, before the first iteration.
+        const std::string end = "end" + std::to_string(temporaries_++);
+        out << pad << "for (int64_t " << var << " = " << Expression(*s.begin) << ", " << end
+            << " = " << Expression(*s.end) << "; " << var << " < " << end << "; ++" << var
+            << ") {\n";
+        scopes_.emplace_back();
+        Declare(s.variable.name);
+        Body(*s.body, indent + 1, out);
+        scopes_.pop_back();
+        out << pad << "}\n";
+        return;
+    }
+    const auto* call = s.begin->As<CallExpr>();
+    const auto* callee = call ? call->callee->As<NameExpr>() : nullptr;
+    if (!callee || callee->name != "combine") {
+        throw Unsupported{s.begin->range, "for-in loops over combine<...>(...) only, in "
+                                          "integrators for now"};
+    }
+    static const std::map<std::string, std::string> kHeuristics = {
+        {"balance", "Balance"}, {"power", "Power"}, {"cutoff", "Cutoff"}, {"maximum", "Maximum"}};
+    const std::string h = call->genericArgs.empty() ? "balance" : call->genericArgs[0].name;
+    if (!kHeuristics.count(h)) {
+        throw Unsupported{call->genericArgs[0].range, "unknown heuristic '" + h + "'"};
+    }
+    // The candidates live in named locals for as long as the loop looks at them.
+    out << pad << "{\n";
+    std::vector<std::string> names;
+    for (const Argument& a : call->arguments) {
+        const std::string name = "candidate" + std::to_string(temporaries_++);
+        out << pad << "    const aether::rt::Path& " << name << " = " << Expression(*a.value)
+            << ";\n";
+        names.push_back("&" + name);
+    }
+    out << pad << "    for (const aether::rt::Combination& " << var
+        << " : aether::rt::Combinations(aether::rt::MisHeuristic::" << kHeuristics.at(h) << ", {";
+    for (size_t i = 0; i < names.size(); ++i) {
+        out << (i ? ", " : "") << names[i];
+    }
+    out << "})) {\n";
+    scopes_.emplace_back();
+    Declare(s.variable.name);
+    Body(*s.body, indent + 2, out);
+    scopes_.pop_back();
+    out << pad << "    }\n" << pad << "}\n";
+}
+
+std::string Emitter::TypeName(const TypeRef* type, SourceRange where) const {
+    const auto* named = type ? type->As<NamedType>() : nullptr;
+    static const std::map<std::string, std::string> kTypes = {{"int", "int64_t"},
+                                                              {"float", "float"},
+                                                              {"bool", "bool"},
+                                                              {"rgb", "aether::rt::Rgb"},
+                                                              {"Path", "aether::rt::Path"}};
+    if (named && kTypes.count(named->name.name)) {
+        return kTypes.at(named->name.name);
+    }
+    throw Unsupported{type ? type->range : where,
+                      "this type is not translated by the integrator back end yet"};
+}
+
+std::string Emitter::Function(const FunctionItem& f, bool isPixel) {
+    std::ostringstream out;
+    const std::string result =
+        f.signature.result ? TypeName(f.signature.result.get(), f.range) : "void";
+    out << "static " << result << " " << (isPixel ? "Pixel" : CppName(f.name.name))
+        << "(const Parameters& params, const aether::rt::PathContext& context";
+    scopes_.emplace_back();
+    for (const Parameter& p : f.signature.parameters) {
+        const std::string t = TypeName(p.type.get(), p.range);
+        out << ", " << (t == "aether::rt::Path" ? "const aether::rt::Path&" : t) << " "
+            << CppName(p.name.name);
+        Declare(p.name.name);
+    }
+    out << ") {\n";
+    Body(*f.body, 1, out);
+    scopes_.pop_back();
+    out << "}\n";
+    return out.str();
+}
+
+double Emitter::DefaultValue(const Parameter& p) const {
+    const Expr* e = p.defaultValue.get();
+    if (!e) {
+        throw Unsupported{p.range, "integrator parameters need a default value"};
+    }
+    double sign = 1;
+    if (const auto* u = e->As<UnaryExpr>(); u && u->op == UnaryOp::Negate) {
+        sign = -1;
+        e = u->operand.get();
+    }
+    if (const auto* i = e->As<IntLiteralExpr>()) {
+        return sign * static_cast<double>(i->value);
+    }
+    if (const auto* f = e->As<FloatLiteralExpr>()) {
+        return sign * std::stod(f->spelling);
+    }
+    if (const auto* b = e->As<BoolLiteralExpr>(); b && sign > 0) {
+        return b->value ? 1 : 0;
+    }
+    throw Unsupported{e->range, "an integrator parameter's default must be a literal"};
+}
+
+std::string Emitter::Emit() {
+    std::ostringstream out;
+    const FunctionItem* pixel = nullptr;
+    for (const auto& f : integrator_.functions) {
+        if (f->name.name == "pixel") {
+            pixel = f.get();
+        }
+    }
+    if (!pixel || !pixel->signature.result) {
+        throw Unsupported{integrator_.name.range,
+                          "the integrator needs `fn pixel(x: int, y: int) -> rgb`"};
+    }
+    std::ostringstream functions;
+    scopes_.emplace_back();
+    for (const auto& f : integrator_.functions) {
+        if (f.get() != pixel) {
+            functions << Function(*f, false) << "\n";
+        }
+    }
+    functions << Function(*pixel, true);
+
+    out << "// Generated by aethc from " << module_.file->Name() << ": integrator "
+        << integrator_.name.name << ". Do not edit: edit the .aeth file.\n"
+        << "#include \"integrator/path.h\"\n#include \"integrator/plugin.h\"\n\n"
+        << "#include <algorithm>\n#include <array>\n#include <cmath>\n#include <cstdint>\n#include "
+           "<numbers>\n#include <string>\n\n"
+        << "namespace {\n\n";
+    out << "struct Parameters {\n";
+    for (const Parameter& p : integrator_.parameters) {
+        out << "    " << TypeName(p.type.get(), p.range) << " " << CppName(p.name.name) << ";\n";
+    }
+    out << "};\n\n" << functions.str() << "\n";
+    out << "const aether::rt::IntegratorParameterInfo kParameters[] = {\n";
+    for (const Parameter& p : integrator_.parameters) {
+        const std::string t = TypeName(p.type.get(), p.range);
+        const char* kind = t == "int64_t" ? "Int" : t == "bool" ? "Bool" : "Float";
+        if (t != "int64_t" && t != "bool" && t != "float") {
+            throw Unsupported{p.range, "integrator parameters are int, float or bool"};
+        }
+        std::ostringstream value;
+        value.precision(17);
+        value << DefaultValue(p);
+        out << "    {\"" << p.name.name << "\", aether::rt::IntegratorParameterInfo::Type::" << kind
+            << ", " << value.str() << "},\n";
+    }
+    out << "    {nullptr, aether::rt::IntegratorParameterInfo::Type::Int, 0},\n};\n\n";
+    out << "const std::array<aether::rt::StrategyId, " << used_.size() << "> kStrategies = {";
+    bool first = true;
+    for (RuntimeStrategy s : used_) {
+        out << (first ? "" : ", ") << RuntimeStrategyEnumerator(s);
+        first = false;
+    }
+    out << "};\n\n";
+    out << "struct State {\n    const aether::rt::RenderScene* scene;\n    Parameters "
+           "params;\n};\n\n"
+        << "void* Create(const aether::rt::RenderScene* scene, const double* values, "
+           "std::string* error) {\n"
+        << "    *error = aether::rt::UnsupportedScene(*scene, kStrategies);\n"
+        << "    if (!error->empty()) {\n        return nullptr;\n    }\n"
+        << "    Parameters params{};\n";
+    int index = 0;
+    for (const Parameter& p : integrator_.parameters) {
+        out << "    params." << CppName(p.name.name) << " = static_cast<"
+            << TypeName(p.type.get(), p.range) << ">(values[" << index++ << "]);\n";
+    }
+    out << "    return new State{scene, params};\n}\n\n"
+        << "void Destroy(void* state) {\n    delete static_cast<State*>(state);\n}\n\n"
+        << "aether::rt::Rgb Radiance(const void* opaque, int x, int y, aether::rt::Vec2f pFilm, "
+           "aether::rt::Sampler* sampler) {\n"
+        << "    const State& state = *static_cast<const State*>(opaque);\n"
+        << "    const aether::rt::PathContext context{state.scene, sampler, pFilm};\n"
+        << "    return Pixel(state.params, context, x, y);\n}\n\n"
+        << "const aether::rt::IntegratorPlugin kPlugin{aether::rt::kIntegratorAbiVersion, \""
+        << integrator_.name.name << "\", " << integrator_.parameters.size()
+        << ", kParameters, Create, Destroy, Radiance};\n\n"
+        << "} // namespace\n\n"
+        << "extern \"C\" const aether::rt::IntegratorPlugin* aether_integrator_plugin() {\n"
+        << "    return &kPlugin;\n}\n";
+    return out.str();
+}
+
+} // namespace
+
+std::optional<std::string> EmitIntegratorPlugin(const sema::Program& program, std::string_view name,
+                                                frontend::DiagnosticEngine& diags) {
+    if (program.modules.empty()) {
+        return std::nullopt;
+    }
+    const sema::LoadedModule& module = *program.modules.front();
+    std::vector<const IntegratorItem*> found;
+    for (const ItemPtr& item : module.ast.items) {
+        if (const auto* i = item->As<IntegratorItem>();
+            i && (name.empty() || i->name.name == name)) {
+            found.push_back(i);
+        }
+    }
+    if (found.size() != 1) {
+        const std::string what =
+            name.empty() ? "an integrator" : "integrator '" + std::string(name) + "'";
+        diags.Report(DiagnosticKind::NoSuchIntegrator, SourceRange::Point({module.file->Id(), 0}),
+                     found.empty() ? module.name + " defines no " + what.substr(what.find(' ') + 1)
+                                   : module.name
+                                         + " defines several integrators; keep one per "
+                                           "module to render it");
+        return std::nullopt;
+    }
+    try {
+        return Emitter(program, module, *found.front()).Emit();
+    } catch (const Unsupported& u) {
+        const bool runtime = u.message.find("runtime") != std::string::npos
+                             && u.message.find("extern strategy") != std::string::npos;
+        diags.Report(runtime ? DiagnosticKind::NoRuntimeStrategy : DiagnosticKind::NoSuchIntegrator,
+                     u.range, u.message);
+        return std::nullopt;
+    }
 }
 
 } // namespace aether::codegen

@@ -1,0 +1,16 @@
+// The strategies the runtime implements (runtime/integrator/path.h, StrategyId), by the names
+// stdlib/path/strategies.aeth declares them under.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace aether::codegen {
+
+enum class RuntimeStrategy { SensorPosition, SensorDirection, BsdfBounce, EmitterDirect };
+
+std::optional<RuntimeStrategy> FindRuntimeStrategy(const std::string& name);
+// The C++ enumerator, e.g. "aether::rt::StrategyId::BsdfBounce".
+std::string RuntimeStrategyEnumerator(RuntimeStrategy s);
+
+} // namespace aether::codegen
