@@ -16,6 +16,7 @@ aether_add_library(aether_driver
         aether_sema
         aether_lower
         aether_codegen_cpp
+        aether_codegen_integrator
         aether_codegen_llvm
         aether_version
         CLI11::CLI11)

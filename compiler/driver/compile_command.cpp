@@ -1,4 +1,5 @@
 #include "codegen/cpp/cpp_emitter.h"
+#include "codegen/integrator/integrator_emitter.h"
 #include "driver/command.h"
 #include "driver/module_search_path.h"
 #include "driver/output_file.h"
@@ -107,7 +108,8 @@ ExitCode RunCompile(const CompileOptions& opts, std::ostream& err) {
     symbolic::Context ctx;
     lower::SourceMap map;
     std::vector<codegen::cpp::ModuleKernels> modules;
-    std::map<std::string, std::string> stems; // generated file stem -> its module
+    std::map<std::string, std::string> stems;                 // generated file stem -> its module
+    std::vector<std::pair<std::string, std::string>> plugins; // file name, integrator source
     for (std::size_t i = 0; i < program.rootCount; ++i) {
         const sema::LoadedModule& module = *program.modules[i];
         const std::string stem = fs::path(module.file->Name()).stem().string();
@@ -161,6 +163,11 @@ ExitCode RunCompile(const CompileOptions& opts, std::ostream& err) {
             kernels.strategies.push_back(std::move(k));
         }
         modules.push_back(std::move(kernels));
+        if (codegen::DefinesIntegrator(module)) {
+            if (auto plugin = codegen::EmitIntegratorPlugin(program, module, "", diags)) {
+                plugins.emplace_back(stem + ".integrator.cpp", std::move(*plugin));
+            }
+        }
     }
     if (diags.ErrorCount() > 0) {
         return finish(ExitCode::UserError);
@@ -186,6 +193,15 @@ ExitCode RunCompile(const CompileOptions& opts, std::ostream& err) {
             }
             written.push_back(path);
         }
+    }
+    for (const auto& [name, content] : plugins) {
+        const std::string path = (fs::path(opts.outputDir) / name).string();
+        if (const auto failure = WriteFileAtomically(path, content)) {
+            diags.ReportGlobal(frontend::DiagnosticKind::CannotWriteFile,
+                               "cannot write '" + path + "': " + *failure);
+            return finish(ExitCode::UserError);
+        }
+        written.push_back(path);
     }
     if (!opts.depfile.empty()) {
         if (const auto failure = WriteFileAtomically(opts.depfile, Depfile(written, program))) {

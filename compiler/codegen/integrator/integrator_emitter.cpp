@@ -587,12 +587,27 @@ std::string Emitter::Emit() {
 
 } // namespace
 
+bool DefinesIntegrator(const sema::LoadedModule& module) {
+    for (const ItemPtr& item : module.ast.items) {
+        if (item->As<IntegratorItem>()) {
+            return true;
+        }
+    }
+    return false;
+}
+
 std::optional<std::string> EmitIntegratorPlugin(const sema::Program& program, std::string_view name,
                                                 frontend::DiagnosticEngine& diags) {
     if (program.modules.empty()) {
         return std::nullopt;
     }
-    const sema::LoadedModule& module = *program.modules.front();
+    return EmitIntegratorPlugin(program, *program.modules.front(), name, diags);
+}
+
+std::optional<std::string> EmitIntegratorPlugin(const sema::Program& program,
+                                                const sema::LoadedModule& module,
+                                                std::string_view name,
+                                                frontend::DiagnosticEngine& diags) {
     std::vector<const IntegratorItem*> found;
     for (const ItemPtr& item : module.ast.items) {
         if (const auto* i = item->As<IntegratorItem>();

@@ -16,5 +16,13 @@ namespace aether::codegen {
 // cannot translate are errors at their source; the result is then empty.
 std::optional<std::string> EmitIntegratorPlugin(const sema::Program& program, std::string_view name,
                                                 frontend::DiagnosticEngine& diags);
+// The same for one module of the program.
+std::optional<std::string> EmitIntegratorPlugin(const sema::Program& program,
+                                                const sema::LoadedModule& module,
+                                                std::string_view name,
+                                                frontend::DiagnosticEngine& diags);
+
+// Whether the module defines an integrator.
+bool DefinesIntegrator(const sema::LoadedModule& module);
 
 } // namespace aether::codegen
