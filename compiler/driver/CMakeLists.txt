@@ -20,6 +20,7 @@ aether_add_library(aether_driver
         aether_sema
         aether_lower
         aether_codegen_cpp
+        aether_codegen_integrator
         aether_codegen_llvm
         aether_codegen_integrator
         aether_version
