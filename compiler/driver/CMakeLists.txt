@@ -22,7 +22,6 @@ aether_add_library(aether_driver
         aether_codegen_cpp
         aether_codegen_integrator
         aether_codegen_llvm
-        aether_codegen_integrator
         aether_version
         CLI11::CLI11
         ${CMAKE_DL_LIBS})

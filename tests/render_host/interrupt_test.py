@@ -1,13 +1,20 @@
-"""interrupt_test.py WORK_DIR (--ready-marker TEXT | --ready-after SECONDS) -- COMMAND...
+"""interrupt_test.py WORK_DIR (--ready-marker TEXT | --ready-after SECONDS)
+                         [--warm-up] [--long ARGS] -- COMMAND...
 
 SIGINT during a render (`aethc render ...`, or render-plugin with a slow plugin): COMMAND,
 with `-o IMAGE` appended, is started and sent SIGINT once it renders (when TEXT appears on its
 stderr, or SECONDS after it started). It must exit within 1 s with code 130, writing no image
 (nor any temporary file) without --save-partial, and the partial image with it: some pixels
 rendered, those without samples black.
+
+--long ARGS (one string, split like a shell) are appended to the interrupted runs only;
+--warm-up first renders COMMAND at 4x4 pixels and 1 spp, so that the integrator is compiled
+(and cached) before them. SIGINT before the render has begun ends the process the default way;
+with --ready-after, a run that ended so is tried again, waiting longer.
 """
 import argparse
 import os
+import shlex
 import shutil
 import signal
 import subprocess
@@ -19,6 +26,8 @@ parser = argparse.ArgumentParser()
 parser.add_argument("work")
 parser.add_argument("--ready-marker")
 parser.add_argument("--ready-after", type=float)
+parser.add_argument("--warm-up", action="store_true")
+parser.add_argument("--long", default="")
 split = sys.argv.index("--")
 args = parser.parse_args(sys.argv[1:split])
 command = sys.argv[split + 1:]
@@ -32,8 +41,18 @@ def fail(message, stderr=""):
 
 
 def interrupted_render(output, *extra):
-    process = subprocess.Popen(command + ["-o", output, *extra], stderr=subprocess.PIPE,
-                               text=True)
+    delay = args.ready_after
+    for attempt in range(3):
+        result = attempt_interrupted_render(output, delay, *extra)
+        if result is not None:
+            return result
+        delay *= 2
+    fail("SIGINT arrived before the render began three times")
+
+
+def attempt_interrupted_render(output, delay, *extra):
+    process = subprocess.Popen(command + shlex.split(args.long) + ["-o", output, *extra],
+                               stderr=subprocess.PIPE, text=True)
     lines = []
     ready = threading.Event()
 
@@ -50,7 +69,7 @@ def interrupted_render(output, *extra):
             process.kill()
             fail("the render never started", "".join(lines))
     else:
-        time.sleep(args.ready_after)
+        time.sleep(delay)
     if process.poll() is not None:
         reader.join()
         fail("the render ended before it was interrupted", "".join(lines))
@@ -64,6 +83,8 @@ def interrupted_render(output, *extra):
     elapsed = time.monotonic() - sent
     reader.join()
     stderr = "".join(lines)
+    if code == -signal.SIGINT and not args.ready_marker:
+        return None
     if elapsed > 1.0:
         fail(f"took {elapsed:.2f} s to stop after SIGINT", stderr)
     if code != 130:
@@ -86,6 +107,14 @@ def read_pfm(path):
 def main():
     shutil.rmtree(args.work, ignore_errors=True)
     os.makedirs(args.work)
+    if args.warm_up:
+        warm = os.path.join(args.work, "warm-up")
+        os.makedirs(warm)
+        result = subprocess.run(command + ["-o", os.path.join(warm, "w.pfm"), "--spp", "1",
+                                           "--resolution", "4x4"], capture_output=True, text=True)
+        if result.returncode != 0:
+            fail("the warm-up render failed", result.stderr)
+        shutil.rmtree(warm)
 
     none = os.path.join(args.work, "none.pfm")
     interrupted_render(none)

@@ -3,6 +3,7 @@
 #include "driver/render_host/host_error.h"
 #include "scene/scene_loader.h"
 
+#include <algorithm>
 #include <string>
 #include <string_view>
 
@@ -39,6 +40,13 @@ std::vector<double> ReadIntegratorParameters(const rt::IntegratorPlugin& plugin,
                                              const rt::IntegratorDesc& scene,
                                              std::optional<int> maxDepth,
                                              std::vector<std::string>& warnings) {
+    const bool hasMaxDepth = std::any_of(
+        plugin.parameters, plugin.parameters + plugin.parameterCount,
+        [](const Info& info) { return info.name == kMaxDepth; });
+    if (maxDepth && !hasMaxDepth) {
+        throw HostError("--max-depth: the integrator '" + std::string(plugin.name)
+                        + "' has no max_depth parameter");
+    }
     const rt::SceneNode* node = scene.node.get();
     // A scene written for another integrator says nothing about this one's parameters.
     if (node && node->type != plugin.name) {
@@ -52,21 +60,15 @@ std::vector<double> ReadIntegratorParameters(const rt::IntegratorPlugin& plugin,
         reader.emplace(*node, warnings);
     }
     std::vector<double> values;
-    bool hasMaxDepth = false;
     for (int i = 0; i < plugin.parameterCount; ++i) {
         const Info& info = plugin.parameters[i];
         values.push_back(Read(info, reader ? &*reader : nullptr));
         if (info.name == kMaxDepth && maxDepth) {
-            hasMaxDepth = true;
             values.back() = *maxDepth;
         }
     }
     if (reader) {
         reader->Finish();
-    }
-    if (maxDepth && !hasMaxDepth) {
-        throw HostError("--max-depth: the integrator '" + std::string(plugin.name)
-                        + "' has no max_depth parameter");
     }
     return values;
 }
