@@ -40,9 +40,9 @@ std::vector<double> ReadIntegratorParameters(const rt::IntegratorPlugin& plugin,
                                              const rt::IntegratorDesc& scene,
                                              std::optional<int> maxDepth,
                                              std::vector<std::string>& warnings) {
-    const bool hasMaxDepth = std::any_of(
-        plugin.parameters, plugin.parameters + plugin.parameterCount,
-        [](const Info& info) { return info.name == kMaxDepth; });
+    const bool hasMaxDepth =
+        std::any_of(plugin.parameters, plugin.parameters + plugin.parameterCount,
+                    [](const Info& info) { return info.name == kMaxDepth; });
     if (maxDepth && !hasMaxDepth) {
         throw HostError("--max-depth: the integrator '" + std::string(plugin.name)
                         + "' has no max_depth parameter");
