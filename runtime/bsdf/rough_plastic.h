@@ -31,6 +31,7 @@ public:
     // Fraction of light arriving at cosine cosTheta that enters the coating.
     float ExternalTransmittance(float cosTheta) const;
     float InternalReflectance() const { return internalReflectance_; }
+    const MicrofacetDistribution& Distribution() const { return distrib_; }
 
 private:
     MicrofacetDistribution distrib_;

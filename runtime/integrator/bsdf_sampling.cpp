@@ -1,10 +1,11 @@
 #include "integrator/bsdf_sampling.h"
 
+#include "bsdf/fresnel.h"
 #include "math/sampling.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <type_traits>
 #include <variant>
 
 namespace aether::rt {
@@ -13,54 +14,155 @@ namespace {
 
 constexpr float kInvPi = std::numbers::inv_pi_v<float>;
 
+Vec3f Mirror(Vec3f wo) {
+    return {-wo.x, -wo.y, wo.z};
+}
+
+Vec3f CosineHemisphere(Vec2f u) {
+    const Vec2f d = SampleUniformDiskConcentric(u);
+    return {d.x, d.y, std::sqrt(std::max(0.0f, 1 - d.x * d.x - d.y * d.y))};
+}
+
+float MicrofacetReflectionPdf(const MicrofacetDistribution& m, Vec3f wo, Vec3f wi) {
+    if (wo.z <= 0 || wi.z <= 0) {
+        return 0;
+    }
+    const Vec3f h = wo + wi;
+    if (!(LengthSquared(h) > 0)) {
+        return 0;
+    }
+    const Vec3f wm = Normalize(h);
+    const float dot = Dot(wo, wm);
+    return dot > 0 ? m.VisibleNormalPDF(wo, wm) / (4 * dot) : 0.0f;
+}
+
+std::optional<Vec3f> SampleMicrofacetReflection(const MicrofacetDistribution& m, Vec3f wo,
+                                                Vec2f u) {
+    const Vec3f wm = m.SampleVisibleNormal(wo, u);
+    const Vec3f wi = Reflect(wo, wm);
+    if (wi.z <= 0 || Dot(wo, wm) <= 0) {
+        return std::nullopt;
+    }
+    return wi;
+}
+
+// The probability that a plastic chooses its coating at wo: the coating's reflectance against
+// the base's albedo there, by luminance.
+float CoatingProbability(Rgb coating, Rgb base) {
+    const float c = std::max(coating.Luminance(), 0.0f), b = std::max(base.Luminance(), 0.0f);
+    return c + b > 0 ? c / (c + b) : 0.0f;
+}
+
+float PlasticCoating(const PlasticBsdf& b, Vec3f wo) {
+    return CoatingProbability(b.SpecularWeight(wo), b.Eval(wo, {0, 0, 1}, {}) * (1 / kInvPi));
+}
+
+float RoughPlasticCoating(const RoughPlasticBsdf& b, Vec3f wo) {
+    return std::clamp(1 - b.ExternalTransmittance(wo.z), 0.0f, 1.0f);
+}
+
 struct Supports {
-    bool operator()(const DiffuseBsdf&) const { return true; }
-    bool operator()(const RoughConductorBsdf&) const { return true; }
+    bool operator()(const RoughDielectricBsdf&) const { return false; }
     bool operator()(const TwoSidedBsdf& b) const {
         return std::visit(*this, b.Side(false)) && std::visit(*this, b.Side(true));
     }
     template <class B>
     bool operator()(const B&) const {
-        return false;
+        return true;
     }
 };
 
+// f |cos θi| / pdf for a sampled direction of the lobes Eval describes.
+std::optional<BsdfSample> Weighted(const Bsdf& bsdf, Vec3f wo, Vec3f wi, float pdf) {
+    if (!(pdf > 0)) {
+        return std::nullopt;
+    }
+    return BsdfSample{wi, pdf, bsdf.Eval(wo, wi) * (std::abs(wi.z) / pdf), false};
+}
+
 struct DirectionSampler {
+    const Bsdf& bsdf; // the whole material, for Eval
     Vec3f wo;
     Vec2f u;
     std::optional<BsdfSample> operator()(const DiffuseBsdf&) const {
         if (wo.z <= 0) {
             return std::nullopt;
         }
-        const Vec2f d = SampleUniformDiskConcentric(u);
-        const float z = std::sqrt(std::max(0.0f, 1 - d.x * d.x - d.y * d.y));
-        return BsdfSample{{d.x, d.y, z}, z * kInvPi};
+        const Vec3f wi = CosineHemisphere(u);
+        return Weighted(bsdf, wo, wi, wi.z * kInvPi);
     }
     std::optional<BsdfSample> operator()(const RoughConductorBsdf& b) const {
         if (wo.z <= 0) {
             return std::nullopt;
         }
-        const MicrofacetDistribution& m = b.Distribution();
-        const Vec3f wm = m.SampleVisibleNormal(wo, u);
-        const Vec3f wi = Reflect(wo, wm);
-        const float dot = Dot(wo, wm);
-        if (wi.z <= 0 || dot <= 0) {
+        const std::optional<Vec3f> wi = SampleMicrofacetReflection(b.Distribution(), wo, u);
+        return wi ? Weighted(bsdf, wo, *wi, MicrofacetReflectionPdf(b.Distribution(), wo, *wi))
+                  : std::nullopt;
+    }
+    std::optional<BsdfSample> operator()(const ConductorBsdf& b) const {
+        if (wo.z <= 0) {
             return std::nullopt;
         }
-        return BsdfSample{wi, m.VisibleNormalPDF(wo, wm) / (4 * dot)};
+        return BsdfSample{Mirror(wo), 1, b.SpecularWeight(wo), true};
     }
+    std::optional<BsdfSample> operator()(const DielectricBsdf& b) const {
+        const DielectricLobes lobes = b.SpecularWeights(wo, TransportMode::Radiance);
+        const float r = std::max(lobes.reflection.Luminance(), 0.0f);
+        const float t = std::max(lobes.transmission.Luminance(), 0.0f);
+        if (!(r + t > 0)) {
+            return std::nullopt;
+        }
+        const float pr = r / (r + t);
+        if (u.x < pr) {
+            return BsdfSample{Mirror(wo), pr, lobes.reflection / pr, true};
+        }
+        return BsdfSample{lobes.refracted, 1 - pr, lobes.transmission / (1 - pr), true};
+    }
+    std::optional<BsdfSample> operator()(const PlasticBsdf& b) const {
+        if (wo.z <= 0) {
+            return std::nullopt;
+        }
+        const float pc = PlasticCoating(b, wo);
+        if (u.x < pc) {
+            return BsdfSample{Mirror(wo), pc, b.SpecularWeight(wo) / pc, true};
+        }
+        const Vec3f wi = CosineHemisphere({(u.x - pc) / (1 - pc), u.y});
+        return Weighted(bsdf, wo, wi, (1 - pc) * wi.z * kInvPi);
+    }
+    std::optional<BsdfSample> operator()(const RoughPlasticBsdf& b) const {
+        if (wo.z <= 0) {
+            return std::nullopt;
+        }
+        const float pc = RoughPlasticCoating(b, wo);
+        std::optional<Vec3f> wi;
+        if (u.x < pc) {
+            wi = SampleMicrofacetReflection(b.Distribution(), wo, {u.x / pc, u.y});
+        } else {
+            wi = CosineHemisphere({(u.x - pc) / (1 - pc), u.y});
+        }
+        if (!wi) {
+            return std::nullopt;
+        }
+        const float pdf = pc * MicrofacetReflectionPdf(b.Distribution(), wo, *wi)
+                          + (1 - pc) * std::max(wi->z, 0.0f) * kInvPi;
+        return Weighted(bsdf, wo, *wi, pdf);
+    }
+    std::optional<BsdfSample> operator()(const RoughDielectricBsdf&) const { return std::nullopt; }
     std::optional<BsdfSample> operator()(const TwoSidedBsdf& b) const {
         const bool back = wo.z < 0;
-        const DirectionSampler side{back ? Vec3f{wo.x, wo.y, -wo.z} : wo, u};
-        std::optional<BsdfSample> s = std::visit(side, b.Side(back));
+        // The side's own Eval sees directions mirrored to its front, as TwoSidedBsdf::Eval
+        // hands them over.
+        const Vec3f o = back ? Vec3f{wo.x, wo.y, -wo.z} : wo;
+        std::optional<BsdfSample> s = std::visit(
+            [&](const auto& side) {
+                const Bsdf one(side);
+                return DirectionSampler{one, o, u}(side);
+            },
+            b.Side(back));
         if (s && back) {
             s->wi.z = -s->wi.z;
         }
         return s;
-    }
-    template <class B>
-    std::optional<BsdfSample> operator()(const B&) const {
-        return std::nullopt;
     }
 };
 
@@ -70,16 +172,17 @@ struct Density {
         return wo.z > 0 && wi.z > 0 ? wi.z * kInvPi : 0.0f;
     }
     float operator()(const RoughConductorBsdf& b) const {
+        return MicrofacetReflectionPdf(b.Distribution(), wo, wi);
+    }
+    float operator()(const PlasticBsdf& b) const {
+        return wo.z > 0 && wi.z > 0 ? (1 - PlasticCoating(b, wo)) * wi.z * kInvPi : 0.0f;
+    }
+    float operator()(const RoughPlasticBsdf& b) const {
         if (wo.z <= 0 || wi.z <= 0) {
             return 0;
         }
-        const Vec3f h = wo + wi;
-        if (!(LengthSquared(h) > 0)) {
-            return 0;
-        }
-        const Vec3f wm = Normalize(h);
-        const float dot = Dot(wo, wm);
-        return dot > 0 ? b.Distribution().VisibleNormalPDF(wo, wm) / (4 * dot) : 0.0f;
+        const float pc = RoughPlasticCoating(b, wo);
+        return pc * MicrofacetReflectionPdf(b.Distribution(), wo, wi) + (1 - pc) * wi.z * kInvPi;
     }
     float operator()(const TwoSidedBsdf& b) const {
         const bool back = wo.z < 0;
@@ -87,6 +190,7 @@ struct Density {
             back ? Density{{wo.x, wo.y, -wo.z}, {wi.x, wi.y, -wi.z}} : Density{wo, wi};
         return std::visit(side, b.Side(back));
     }
+    // Dirac lobes only (conductor, dielectric) or no strategy (rough dielectric).
     template <class B>
     float operator()(const B&) const {
         return 0;
@@ -100,7 +204,7 @@ bool SupportsSampling(const Bsdf& bsdf) {
 }
 
 std::optional<BsdfSample> SampleBsdfDirection(const Bsdf& bsdf, Vec3f wo, Vec2f u) {
-    return std::visit(DirectionSampler{wo, u}, bsdf.Material());
+    return std::visit(DirectionSampler{bsdf, wo, u}, bsdf.Material());
 }
 
 float BsdfDirectionPdf(const Bsdf& bsdf, Vec3f wo, Vec3f wi) {

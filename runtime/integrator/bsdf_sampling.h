@@ -1,8 +1,10 @@
 // Sampling the materials' directions for the BSDF-bounce strategy, in the local shading frame
-// (+z the shading normal, wo towards the previous vertex): Lambertian reflection by cosine-
-// weighted directions (Malley's method over the concentric disk, as Mitsuba), rough conductors
-// by visible normals reflected (Heitz 2018), two-sided materials by their side facing wo.
-// Materials not listed have no sampling strategy yet: SupportsSampling says so before a render.
+// (+z the shading normal, wo towards the previous vertex). Lambertian reflection: cosine-
+// weighted directions (Malley's method over the concentric disk, as Mitsuba). Rough conductors:
+// visible normals reflected (Heitz 2018). Smooth conductors, dielectrics and plastic coatings:
+// their Dirac lobes, one chosen in proportion to its weight. Plastics choose between coating
+// and base by the coating's reflectance at wo. Two-sided materials: the side facing wo.
+// Rough dielectrics have no sampling strategy yet: SupportsSampling says so before a render.
 #pragma once
 
 #include "bsdf/bsdf.h"
@@ -15,11 +17,16 @@ namespace aether::rt {
 
 struct BsdfSample {
     Vec3f wi;
-    float pdf; // per unit solid angle
+    // Per unit solid angle; for a Dirac lobe the probability of having chosen it.
+    float pdf;
+    Rgb weight; // f |cos θi| / pdf (the Dirac's weight over its probability)
+    bool delta;
 };
 
 bool SupportsSampling(const Bsdf& bsdf);
 std::optional<BsdfSample> SampleBsdfDirection(const Bsdf& bsdf, Vec3f wo, Vec2f u);
+// The density of the lobes that are not Dirac deltas, per unit solid angle, times the
+// probability of choosing them: what another strategy's direction is compared with.
 float BsdfDirectionPdf(const Bsdf& bsdf, Vec3f wo, Vec3f wi);
 
 } // namespace aether::rt

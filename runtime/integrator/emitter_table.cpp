@@ -50,6 +50,11 @@ EmitterTable::EmitterTable(const SceneDescription& scene, const SceneRaycaster& 
     const float radius = bounds.IsEmpty() ? 1.0f : 0.5f * Length(bounds.max - bounds.min);
     for (size_t i = 0; i < scene.emitters.size(); ++i) {
         const EmitterDesc& e = scene.emitters[i];
+        if (e.type == EmitterDesc::Type::Point) {
+            entries_.push_back({static_cast<int>(i), -1, 0, 0, false, true});
+            weights.push_back(std::max(e.intensity.Luminance(), 0.0f) * 4 * kPi * e.samplingWeight);
+            continue;
+        }
         if (e.type != EmitterDesc::Type::Constant && e.type != EmitterDesc::Type::Envmap) {
             continue;
         }

@@ -1,7 +1,8 @@
 // The emitters of a scene as one discrete distribution for direct lighting: every triangle of an
 // emissive mesh and every emissive sphere is an entry, weighted by the power it emits
 // (luminance × area × π × the emitter's sampling_weight); environment emitters are entries
-// weighted by the power they would send through the scene's bounding sphere. Picking an entry
+// weighted by the power they would send through the scene's bounding sphere, point lights by
+// the power they emit (luminance × 4π). Picking an entry
 // is O(log n), the probability of a given one O(1).
 #pragma once
 
@@ -21,6 +22,7 @@ struct EmissivePrimitive {
     uint32_t primitive = 0; // the triangle within the shape's mesh (0 for a sphere)
     float area = 0;         // 0 for an environment
     bool sphere = false;
+    bool point = false; // a point light (shape -1)
 };
 
 class EmitterTable {

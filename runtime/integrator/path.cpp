@@ -1,12 +1,14 @@
 #include "integrator/path.h"
 
 #include "emitter/area.h"
+#include "emitter/point.h"
 #include "integrator/bsdf_sampling.h"
 #include "raycast/visibility.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 namespace aether::rt {
 
@@ -19,6 +21,61 @@ Vec3f UniformSphere(Vec2f u) {
     const float r = std::sqrt(std::max(0.0f, 1 - z * z));
     const float phi = 2 * kPi * u.y;
     return {r * std::cos(phi), r * std::sin(phi), z};
+}
+
+// A point on the sphere's part visible from p, through the cone of directions it subtends
+// there (uniform in that solid angle, as pbrt-v4 samples sphere lights), with its density per
+// unit area of the sphere; none when p lies inside the sphere, which the caller then samples
+// uniformly in area.
+struct SpherePoint {
+    Vec3f n; // outward unit normal at the point
+    float pdf;
+};
+
+float SphereConeCos(const Sphere& sphere, Vec3f p) {
+    const float d2 = LengthSquared(sphere.center - p);
+    const float r2 = sphere.radius * sphere.radius;
+    return d2 > r2 ? std::sqrt(std::max(0.0f, 1 - r2 / d2)) : -1.0f;
+}
+
+std::optional<SpherePoint> SampleSphereCone(const Sphere& sphere, Vec3f p, Vec2f u) {
+    const float cosMax = SphereConeCos(sphere, p);
+    if (cosMax < 0) {
+        return std::nullopt;
+    }
+    const Vec3f axis = Normalize(sphere.center - p);
+    const float cosTheta = 1 - u.x * (1 - cosMax);
+    const float sinTheta = std::sqrt(std::max(0.0f, 1 - cosTheta * cosTheta));
+    const float phi = 2 * kPi * u.y;
+    const Frame frame = Frame::FromZ(axis);
+    const Vec3f w = frame.ToWorld({sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta});
+    // The nearer intersection of the ray p + t w with the sphere, in the form that keeps its
+    // accuracy for small spheres far away (pbrt-v4's).
+    const Vec3f oc = p - sphere.center;
+    const float b = Dot(oc, w);
+    const Vec3f perpendicular = oc - w * b;
+    const float h = sphere.radius * sphere.radius - LengthSquared(perpendicular);
+    const float t = -b - std::sqrt(std::max(0.0f, h));
+    const Vec3f n = Normalize(oc + w * t);
+    const float cosLight = std::abs(Dot(n, w));
+    const float solidAngle = 2 * kPi * (1 - cosMax);
+    return SpherePoint{n, cosLight / (solidAngle * t * t)};
+}
+
+// The same density at a given point x of the sphere, seen from p (0 where the cone does not
+// reach, i.e. the part of the sphere hidden from p).
+float SphereConePdf(const Sphere& sphere, Vec3f p, Vec3f x, Vec3f n) {
+    const float cosMax = SphereConeCos(sphere, p);
+    const Vec3f d = x - p;
+    const float d2 = LengthSquared(d);
+    if (!(d2 > 0)) {
+        return 0;
+    }
+    const float cosLight = -Dot(n, d) / std::sqrt(d2);
+    if (cosLight <= 0) {
+        return 0;
+    }
+    return cosLight / (2 * kPi * (1 - cosMax) * d2);
 }
 
 Vertex SurfaceVertex(const SurfaceHit& hit, Vec3f p) {
@@ -73,7 +130,11 @@ Rgb EmittedTowards(const RenderScene& scene, const Vertex& v, const Vertex& to) 
     if (v.kind != Vertex::Kind::Surface || v.emitter < 0) {
         return Rgb(0);
     }
-    const auto* area = std::get_if<AreaEmitter>(&scene.emitters[static_cast<size_t>(v.emitter)]);
+    const Emitter& e = scene.emitters[static_cast<size_t>(v.emitter)];
+    if (const auto* point = std::get_if<PointEmitter>(&e)) {
+        return point->Intensity();
+    }
+    const auto* area = std::get_if<AreaEmitter>(&e);
     return area ? area->L(v.ng, Normalize(to.p - v.p)) : Rgb(0);
 }
 
@@ -87,7 +148,7 @@ void Path::Append(StrategyId strategy, int64_t x, int64_t y) {
     if (slotCount_ == kCapacity) {
         return;
     }
-    slots_[static_cast<size_t>(slotCount_++)] = {strategy, x, y, 0, Rgb(0)};
+    SlotAt(slotCount_++) = {strategy, false, x, y, 0, Rgb(0)};
 }
 
 void Path::Sample() {
@@ -105,10 +166,10 @@ Path Path::Slice(int64_t i, int64_t j) const {
     const int begin = static_cast<int>(std::clamp<int64_t>(i, 0, slotCount_));
     const int end = static_cast<int>(std::clamp<int64_t>(j, begin, slotCount_));
     for (int k = begin; k < end; ++k) {
-        p.slots_[static_cast<size_t>(p.slotCount_++)] = slots_[static_cast<size_t>(k)];
+        p.SlotAt(p.slotCount_++) = SlotAt(k);
     }
     for (int k = begin; k < std::min(end, vertexCount_); ++k) {
-        p.vertices_[static_cast<size_t>(p.vertexCount_++)] = vertices_[static_cast<size_t>(k)];
+        p.VertexAt(p.vertexCount_++) = VertexAt(k);
     }
     p.failed_ = failed_ && end > vertexCount_;
     return p;
@@ -117,7 +178,7 @@ Path Path::Slice(int64_t i, int64_t j) const {
 float Path::Pdf() const {
     float pdf = 1;
     for (int k = 0; k < vertexCount_; ++k) {
-        pdf *= slots_[static_cast<size_t>(k)].pdf;
+        pdf *= SlotAt(k).pdf;
     }
     return Complete() ? pdf : 0.0f;
 }
@@ -126,9 +187,9 @@ Rgb Path::Contribution() const {
     if (!Complete() || vertexCount_ < 2) {
         return Rgb(0);
     }
-    const Vertex& last = vertices_[static_cast<size_t>(vertexCount_ - 1)];
-    const Vertex& previous = vertices_[static_cast<size_t>(vertexCount_ - 2)];
-    const Rgb beta = slots_[static_cast<size_t>(vertexCount_ - 1)].beta;
+    const Vertex& last = VertexAt(vertexCount_ - 1);
+    const Vertex& previous = VertexAt(vertexCount_ - 2);
+    const Rgb beta = SlotAt(vertexCount_ - 1).beta;
     if (beta.IsBlack()) {
         return Rgb(0);
     }
@@ -136,7 +197,7 @@ Rgb Path::Contribution() const {
 }
 
 bool Path::SampleSlot(int i) {
-    switch (slots_[static_cast<size_t>(i)].strategy) {
+    switch (SlotAt(i).strategy) {
     case StrategyId::SensorPosition:
         return SampleSensorPosition(i);
     case StrategyId::SensorDirection:
@@ -155,7 +216,7 @@ bool Path::SampleSensorPosition(int i) {
     }
     const ThinLensCamera& camera = context_->scene->camera;
     const Vec2f u = camera.ApertureRadius() > 0 ? context_->sampler->Get2D() : Vec2f{0.5f, 0.5f};
-    Vertex& v = vertices_[0];
+    Vertex& v = VertexAt(0);
     v.kind = Vertex::Kind::Sensor;
     v.p = camera.SampleLens(u);
     v.ng = camera.Forward();
@@ -163,37 +224,37 @@ bool Path::SampleSensorPosition(int i) {
     v.uv = u;
     v.material = v.emitter = v.shape = -1;
     v.primitive = 0;
-    slots_[0].pdf = 1;
-    slots_[0].beta = Rgb(1);
+    SlotAt(0).pdf = 1;
+    SlotAt(0).beta = Rgb(1);
     return true;
 }
 
 bool Path::SampleSensorDirection(int i) {
-    if (i != 1 || vertices_[0].kind != Vertex::Kind::Sensor) {
+    if (i != 1 || VertexAt(0).kind != Vertex::Kind::Sensor) {
         return false;
     }
-    const Slot& slot = slots_[1];
+    const Slot& slot = SlotAt(1);
     const Vec2f jitter{context_->pFilm.x - std::floor(context_->pFilm.x),
                        context_->pFilm.y - std::floor(context_->pFilm.y)};
     const Vec2f raster{static_cast<float>(slot.x) + jitter.x,
                        static_cast<float>(slot.y) + jitter.y};
-    const CameraRay ray = context_->scene->camera.GenerateRay(raster, vertices_[0].uv);
+    const CameraRay ray = context_->scene->camera.GenerateRay(raster, VertexAt(0).uv);
     const std::optional<SurfaceHit> hit =
         context_->scene->raycaster.Intersect({ray.o, ray.d, ray.tMin, ray.tMax});
     if (hit) {
-        vertices_[1] = SurfaceVertex(*hit, ray.o + ray.d * hit->t);
+        VertexAt(1) = SurfaceVertex(*hit, ray.o + ray.d * hit->t);
     } else if (!context_->scene->emitterTable.Environments().empty()) {
-        vertices_[1] = EnvironmentVertex(ray.d);
+        VertexAt(1) = EnvironmentVertex(ray.d);
     } else {
         return false;
     }
-    slots_[1].pdf = 1;
-    slots_[1].beta = Rgb(1);
+    SlotAt(1).pdf = 1;
+    SlotAt(1).beta = Rgb(1);
     return true;
 }
 
 bool Path::Trace(int from, Vec3f w, Vertex* v) const {
-    const Vertex& a = vertices_[static_cast<size_t>(from)];
+    const Vertex& a = VertexAt(from);
     const Ray ray{OffsetRayOrigin(a.p, PointError(a.p), a.ng, w), w};
     const std::optional<SurfaceHit> hit = context_->scene->raycaster.Intersect(ray);
     if (hit) {
@@ -215,16 +276,16 @@ float Path::RouletteProbability(int i) const {
     if (i - 1 < context_->rouletteDepth) {
         return 1;
     }
-    const Rgb beta = slots_[static_cast<size_t>(i - 1)].beta;
+    const Rgb beta = SlotAt(i - 1).beta;
     return std::min(0.95f, std::max({beta.r, beta.g, beta.b}));
 }
 
 bool Path::SampleBsdfBounce(int i) {
-    if (i < 2 || !Connectable(vertices_[static_cast<size_t>(i - 1)])) {
+    if (i < 2 || !Connectable(VertexAt(i - 1))) {
         return false;
     }
-    const Vertex& v = vertices_[static_cast<size_t>(i - 1)];
-    const Vertex& before = vertices_[static_cast<size_t>(i - 2)];
+    const Vertex& v = VertexAt(i - 1);
+    const Vertex& before = VertexAt(i - 2);
     const float q = RouletteProbability(i);
     if (q < 1 && !(context_->sampler->Get1D() < q)) {
         return false;
@@ -235,8 +296,7 @@ bool Path::SampleBsdfBounce(int i) {
     if (!s || !(s->pdf > 0)) {
         return false;
     }
-    const Rgb f = bsdf.Eval(wo, s->wi);
-    if (f.IsBlack()) {
+    if (s->weight.IsBlack()) {
         return false;
     }
     Vertex next;
@@ -248,15 +308,16 @@ bool Path::SampleBsdfBounce(int i) {
     if (!(jacobian > 0)) {
         return false;
     }
-    vertices_[static_cast<size_t>(i)] = next;
-    Slot& slot = slots_[static_cast<size_t>(i)];
-    slot.pdf = q * s->pdf * jacobian;
-    slot.beta = slots_[static_cast<size_t>(i - 1)].beta * f * (std::abs(s->wi.z) / (q * s->pdf));
+    VertexAt(i) = next;
+    Slot& slot = SlotAt(i);
+    slot.delta = s->delta;
+    slot.pdf = q * s->pdf * (s->delta ? 1.0f : jacobian);
+    slot.beta = SlotAt(i - 1).beta * s->weight * (1 / q);
     return true;
 }
 
 bool Path::SampleEmitterDirect(int i) {
-    if (i < 2 || !Connectable(vertices_[static_cast<size_t>(i - 1)])) {
+    if (i < 2 || !Connectable(VertexAt(i - 1))) {
         return false;
     }
     const RenderScene& scene = *context_->scene;
@@ -269,15 +330,27 @@ bool Path::SampleEmitterDirect(int i) {
     const EmissivePrimitive& e = scene.emitterTable.Entry(*entry);
     Vertex next;
     float pdf = 0;
-    if (e.shape < 0) {
+    bool delta = false;
+    if (e.point) {
+        const auto& light = std::get<PointEmitter>(scene.emitters[static_cast<size_t>(e.emitter)]);
+        next = EnvironmentVertex({0, 0, 1});
+        next.kind = Vertex::Kind::Surface;
+        next.p = light.Position();
+        next.ng = {};
+        next.emitter = e.emitter;
+        pdf = pmf;
+        delta = true;
+    } else if (e.shape < 0) {
         next = EnvironmentVertex(UniformSphere(u));
         pdf = pmf / (4 * kPi);
     } else if (e.sphere) {
         const Sphere sphere = *scene.raycaster.SphereShape(e.shape);
-        const Vec3f n = UniformSphere(u);
+        const Vec3f from = VertexAt(i - 1).p;
+        const std::optional<SpherePoint> cone = SampleSphereCone(sphere, from, u);
+        const Vec3f n = cone ? cone->n : UniformSphere(u);
         next = SurfaceVertex(scene.raycaster.SphereSurface(e.shape, n),
                              sphere.center + n * sphere.radius);
-        pdf = pmf / e.area;
+        pdf = pmf * (cone ? cone->pdf : 1 / e.area);
     } else {
         // Uniform in area: the square root folds the unit square onto the triangle.
         const float s = std::sqrt(u.x);
@@ -289,11 +362,12 @@ bool Path::SampleEmitterDirect(int i) {
     if (!(pdf > 0)) {
         return false;
     }
-    const Vertex& v = vertices_[static_cast<size_t>(i - 1)];
-    const Vertex& before = vertices_[static_cast<size_t>(i - 2)];
-    vertices_[static_cast<size_t>(i)] = next;
-    Slot& slot = slots_[static_cast<size_t>(i)];
+    const Vertex& v = VertexAt(i - 1);
+    const Vertex& before = VertexAt(i - 2);
+    VertexAt(i) = next;
+    Slot& slot = SlotAt(i);
     slot.pdf = pdf;
+    slot.delta = delta;
     slot.beta = Rgb(0);
 
     float jacobian = 0;
@@ -301,8 +375,7 @@ bool Path::SampleEmitterDirect(int i) {
     const Bsdf bsdf = scene.materials[static_cast<size_t>(v.material)].At(v.uv);
     const Vec3f wo = v.shading.ToLocal(Normalize(before.p - v.p));
     const Vec3f wi = v.shading.ToLocal(w);
-    const Rgb beta = slots_[static_cast<size_t>(i - 1)].beta * bsdf.Eval(wo, wi)
-                     * (std::abs(wi.z) * jacobian / pdf);
+    const Rgb beta = SlotAt(i - 1).beta * bsdf.Eval(wo, wi) * (std::abs(wi.z) * jacobian / pdf);
     // The segment was not found by a ray: its visibility is part of the integrand, tested only
     // where the rest of the contribution is not 0.
     if (beta.IsBlack() || EmittedTowards(scene, next, v).IsBlack()) {
@@ -323,19 +396,20 @@ float Path::StrategyPdf(StrategyId strategy, int64_t index) const {
     if (i < 0 || i >= vertexCount_) {
         return 0;
     }
-    const Vertex& target = vertices_[static_cast<size_t>(i)];
+    const Vertex& target = VertexAt(i);
     switch (strategy) {
     case StrategyId::SensorPosition:
         return i == 0 && target.kind == Vertex::Kind::Sensor ? 1.0f : 0.0f;
     case StrategyId::SensorDirection:
         return i == 1 && target.kind != Vertex::Kind::Sensor ? 1.0f : 0.0f;
     case StrategyId::BsdfBounce: {
-        if (i < 2 || !Connectable(vertices_[static_cast<size_t>(i - 1)])
-            || target.kind == Vertex::Kind::Sensor) {
+        // No direction reaches a sensor or a point light (a surface vertex without shape).
+        if (i < 2 || !Connectable(VertexAt(i - 1)) || target.kind == Vertex::Kind::Sensor
+            || (target.kind == Vertex::Kind::Surface && target.shape < 0)) {
             return 0;
         }
-        const Vertex& v = vertices_[static_cast<size_t>(i - 1)];
-        const Vertex& before = vertices_[static_cast<size_t>(i - 2)];
+        const Vertex& v = VertexAt(i - 1);
+        const Vertex& before = VertexAt(i - 2);
         float jacobian = 0;
         const Vec3f w = Towards(v, target, &jacobian);
         const Bsdf bsdf = context_->scene->materials[static_cast<size_t>(v.material)].At(v.uv);
@@ -344,7 +418,7 @@ float Path::StrategyPdf(StrategyId strategy, int64_t index) const {
         return RouletteProbability(i) * pdf * jacobian;
     }
     case StrategyId::EmitterDirect: {
-        if (i < 2 || !Connectable(vertices_[static_cast<size_t>(i - 1)])) {
+        if (i < 2 || !Connectable(VertexAt(i - 1))) {
             return 0;
         }
         const EmitterTable& table = context_->scene->emitterTable;
@@ -355,9 +429,18 @@ float Path::StrategyPdf(StrategyId strategy, int64_t index) const {
             }
             return pmf / (4 * kPi);
         }
-        return target.kind == Vertex::Kind::Surface && target.emitter >= 0
-                   ? table.AreaDensity(target.shape, target.primitive)
-                   : 0.0f;
+        if (target.kind != Vertex::Kind::Surface || target.emitter < 0 || target.shape < 0) {
+            return 0;
+        }
+        if (const std::optional<Sphere> sphere =
+                context_->scene->raycaster.SphereShape(target.shape)) {
+            const Vec3f from = VertexAt(i - 1).p;
+            if (SphereConeCos(*sphere, from) >= 0) {
+                const Vec3f n = Normalize(target.p - sphere->center);
+                return table.ShapePMF(target.shape, 0) * SphereConePdf(*sphere, from, target.p, n);
+            }
+        }
+        return table.AreaDensity(target.shape, target.primitive);
     }
     }
     return 0;
@@ -376,14 +459,7 @@ std::string UnsupportedScene(const RenderScene& scene, std::span<const StrategyI
             const BsdfDesc& bsdf = d.bsdfs[static_cast<size_t>(shape.bsdf)];
             if (!SupportsSampling(scene.materials[static_cast<size_t>(shape.bsdf)].At({0, 0}))) {
                 return bsdf.where.ToString() + ": this material has no sampling strategy in the "
-                       + "runtime yet (supported: diffuse, roughconductor, and twosided of them)";
-            }
-        }
-    }
-    if (uses(StrategyId::EmitterDirect)) {
-        for (const EmitterDesc& e : d.emitters) {
-            if (e.type == EmitterDesc::Type::Point) {
-                return e.where.ToString() + ": point lights are not sampled by emitter_direct yet";
+                       + "runtime yet (roughdielectric; every other material has one)";
             }
         }
     }
@@ -409,8 +485,11 @@ Combinations::Combinations(MisHeuristic heuristic, std::initializer_list<const P
             float r = 1;
             for (int64_t k = 0; k < path.SlotCount() && r > 0; ++k) {
                 if (other.Strategy(k) != path.Strategy(k)) {
+                    // Another strategy samples a Dirac lobe's direction with probability 0.
                     const float own = path.SlotPdf(k);
-                    r = own > 0 ? r * (path.StrategyPdf(other.Strategy(k), k) / own) : 0.0f;
+                    r = own > 0 && !path.SlotDelta(k)
+                            ? r * (path.StrategyPdf(other.Strategy(k), k) / own)
+                            : 0.0f;
                 }
             }
             ratios[static_cast<size_t>(j)] = r;

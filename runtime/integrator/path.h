@@ -58,8 +58,8 @@ public:
     // Samples the reserved slots in order.
     void Sample();
 
-    const Vertex& operator[](int64_t i) const { return vertices_[static_cast<size_t>(i)]; }
-    const Vertex& Back() const { return vertices_[static_cast<size_t>(vertexCount_ - 1)]; }
+    const Vertex& operator[](int64_t i) const { return VertexAt(static_cast<int>(i)); }
+    const Vertex& Back() const { return VertexAt(vertexCount_ - 1); }
     // Slots [i, j) (clamped to the path); memos stay valid for prefixes (i = 0).
     Path Slice(int64_t i, int64_t j) const;
     // Whether every reserved slot holds a vertex.
@@ -73,18 +73,33 @@ public:
 
     // The density that `strategy` would give vertex i given the vertices before it.
     float StrategyPdf(StrategyId strategy, int64_t i) const;
-    StrategyId Strategy(int64_t i) const { return slots_[static_cast<size_t>(i)].strategy; }
-    // The memoized density of sampled vertex i under its own strategy.
-    float SlotPdf(int64_t i) const { return slots_[static_cast<size_t>(i)].pdf; }
+    StrategyId Strategy(int64_t i) const { return SlotAt(static_cast<int>(i)).strategy; }
+    // The memoized density of sampled vertex i under its own strategy, and whether it is a
+    // Dirac lobe's (which no other strategy can sample).
+    float SlotPdf(int64_t i) const { return SlotAt(static_cast<int>(i)).pdf; }
+    bool SlotDelta(int64_t i) const { return SlotAt(static_cast<int>(i)).delta; }
     int64_t SlotCount() const { return slotCount_; }
 
 private:
     struct Slot {
         StrategyId strategy;
+        bool delta; // sampled from a Dirac lobe: pdf is that lobe's discrete probability
         int64_t x, y;
         float pdf;
         Rgb beta; // throughput up to and including this slot's vertex
     };
+    // Storage that constructing a path leaves untouched: a path's 64 slots would otherwise
+    // be initialized on every Path() and Slice().
+    template <class T>
+    union Uninitialized {
+        Uninitialized() {}
+        T value;
+    };
+
+    Slot& SlotAt(int i) { return slots_[static_cast<size_t>(i)].value; }
+    const Slot& SlotAt(int i) const { return slots_[static_cast<size_t>(i)].value; }
+    Vertex& VertexAt(int i) { return vertices_[static_cast<size_t>(i)].value; }
+    const Vertex& VertexAt(int i) const { return vertices_[static_cast<size_t>(i)].value; }
 
     bool SampleSlot(int i);
     bool SampleSensorPosition(int i);
@@ -98,12 +113,12 @@ private:
     const PathContext* context_;
     int slotCount_ = 0, vertexCount_ = 0;
     bool failed_ = false;
-    std::array<Slot, kCapacity> slots_;
-    std::array<Vertex, kCapacity> vertices_;
+    std::array<Uninitialized<Slot>, kCapacity> slots_;
+    std::array<Uninitialized<Vertex>, kCapacity> vertices_;
 };
 
-// Why the strategies cannot render the scene (a material without a sampling strategy, a
-// point light for direct sampling), empty when they can.
+// Why the strategies cannot render the scene (a material without a sampling strategy), empty
+// when they can.
 std::string UnsupportedScene(const RenderScene& scene, std::span<const StrategyId> strategies);
 
 // A candidate of combine<h>(...): one of the paths and its MIS weight.

@@ -321,6 +321,14 @@ void ReadShape(LoaderContext& ctx, const SceneNode& node) {
     if (const SceneNode* emitter = TakeOptionalChild(reader, NodeKind::Emitter)) {
         ctx.scene.shapes[static_cast<size_t>(shapeIndex)].emitter =
             ReadEmitter(ctx, *emitter, shapeIndex);
+        // As in Mitsuba 3: an emitter without a BSDF of its own reflects nothing.
+        if (bsdfs.empty()) {
+            BsdfDesc black;
+            black.reflectance = ColorParam{Rgb(0.0f)};
+            ctx.scene.bsdfs.push_back(black);
+            ctx.scene.shapes[static_cast<size_t>(shapeIndex)].bsdf =
+                static_cast<int>(ctx.scene.bsdfs.size()) - 1;
+        }
     }
     reader.Finish();
 }

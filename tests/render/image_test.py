@@ -62,8 +62,17 @@ def batches(args, integrator, tmp):
     return mean, stderr
 
 
-def z_test(name, a, sa, b, sb):
-    sigma = np.sqrt(sa * sa + sb * sb)
+def z_test(name, a, sa, b, sb, keep=None):
+    # A pixel that every sample sees the same (an emitter's interior) has a standard error of
+    # a few float roundings of its mean; 1e-4 of the value bounds those.
+    floor = 1e-4 * np.maximum(np.abs(a), np.abs(b))
+    sigma = np.sqrt(sa * sa + sb * sb + floor * floor)
+    if keep:
+        import mitsuba as mi
+        os.makedirs(keep, exist_ok=True)
+        z = np.where(sigma > 0, (a - b) / np.where(sigma > 0, sigma, 1), 0)
+        for file, data in (("render", a), ("render-stderr", sa), ("z", z)):
+            mi.Bitmap(data.astype(np.float32)).write(os.path.join(keep, file + ".exr"))
     diff = np.abs(a - b)
     # A pixel-channel with no spread in either image (both black, say) passes when equal.
     within = np.where(sigma > 0, diff <= 3 * sigma, diff <= 1e-6 * np.maximum(1, np.abs(b)))
@@ -86,6 +95,7 @@ def main(argv):
     parser.add_argument("--max-depth", type=int)
     parser.add_argument("--resolution")
     parser.add_argument("--relmse", type=float, default=0.01)
+    parser.add_argument("--keep", help="write the mean, its standard error and z to this directory")
     args = parser.parse_args(argv)
 
     ok = True
@@ -101,13 +111,15 @@ def main(argv):
         elif args.against:
             other, other_stderr = batches(args, args.against, tmp)
             ok = z_test("against %s" % os.path.basename(args.against), mean, stderr, other,
-                        other_stderr) and ok
+                        other_stderr, args.keep) and ok
         else:
-            base = os.path.join(HERE, "references", args.reference)
+            # A name is one of references/; a path names files elsewhere (PATH.exr, PATH-stderr.exr).
+            base = (args.reference if os.sep in args.reference
+                    else os.path.join(HERE, "references", args.reference))
             ref, ref_stderr = read_exr(base + ".exr"), read_exr(base + "-stderr.exr")
             if ref.shape != mean.shape:
                 sys.exit("the reference is %s, the render %s" % (ref.shape, mean.shape))
-            ok = z_test(args.reference, mean, stderr, ref, ref_stderr) and ok
+            ok = z_test(args.reference, mean, stderr, ref, ref_stderr, args.keep) and ok
             relmse = np.mean((mean - ref) ** 2 / (ref * ref + 0.01))
             print("relMSE %.5f at %d spp (needed: at most %g)" % (relmse, args.spp, args.relmse))
             ok = ok and relmse <= args.relmse

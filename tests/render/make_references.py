@@ -30,6 +30,8 @@ REFERENCES = {
                     dict(resx=128, resy=128, spp=1024, max_depth=8)),
     "furnace": ("tests/render/scenes/furnace.xml",
                 dict(resx=32, resy=32, spp=256, max_depth=-1)),
+    "veach-mis": ("tests/render/scenes/veach-mis.xml",
+                  dict(resx=128, resy=96, spp=4096, max_depth=4)),
 }
 
 
