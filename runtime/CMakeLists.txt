@@ -16,6 +16,7 @@ aether_add_library(aether_rt
         film/image_io.cpp
         integrator/bsdf_sampling.cpp
         integrator/emitter_table.cpp
+        integrator/environment_sampling.cpp
         integrator/path.cpp
         integrator/render_scene.cpp
         math/transform.cpp

@@ -9,7 +9,7 @@
 namespace aether::rt {
 
 EnvmapEmitter::EnvmapEmitter(const std::string& filename, float scale, const Transform& toWorld)
-    : scale_(scale), worldToLocal_(toWorld.Inverse()) {
+    : scale_(scale), worldToLocal_(toWorld.Inverse()), localToWorld_(toWorld) {
     const Image image = ReadImage(filename);
     if (image.width < 2 || image.height < 3) {
         throw SceneError({filename, 0}, "an environment map needs at least 2 x 3 pixels");
@@ -24,7 +24,7 @@ EnvmapEmitter::EnvmapEmitter(const std::string& filename, float scale, const Tra
 
 EnvmapEmitter::EnvmapEmitter(int width, int height, std::vector<Rgb> pixels, float scale,
                              const Transform& toWorld)
-    : scale_(scale), worldToLocal_(toWorld.Inverse()) {
+    : scale_(scale), worldToLocal_(toWorld.Inverse()), localToWorld_(toWorld) {
     Pad(width, height, pixels);
 }
 
@@ -59,6 +59,22 @@ Rgb EnvmapEmitter::Le(Vec3f dir) const {
     const Rgb top = texels_[i] * (1 - tx) + texels_[i + 1] * tx;
     const Rgb bottom = texels_[i + paddedWidth_] * (1 - tx) + texels_[i + paddedWidth_ + 1] * tx;
     return (top * (1 - ty) + bottom * ty) * scale_;
+}
+
+Vec2f EnvmapEmitter::LookupFromDirection(Vec3f dir) const {
+    const Vec3f v = Normalize(worldToLocal_.ApplyVector(dir));
+    constexpr float kInvPi = std::numbers::inv_pi_v<float>;
+    float s = std::atan2(v.x, -v.z) * 0.5f * kInvPi;
+    s -= std::floor(s);
+    return {s, std::acos(Min(Max(v.y, -1.0f), 1.0f)) * kInvPi};
+}
+
+Vec3f EnvmapEmitter::DirectionFromLookup(Vec2f st) const {
+    constexpr float kPi = std::numbers::pi_v<float>;
+    const float phi = 2 * kPi * st.x, theta = kPi * st.y;
+    const float sinTheta = std::sin(theta);
+    const Vec3f local{sinTheta * std::sin(phi), std::cos(theta), -sinTheta * std::cos(phi)};
+    return Normalize(localToWorld_.ApplyVector(local));
 }
 
 } // namespace aether::rt

@@ -23,6 +23,17 @@ public:
     // Radiance arriving along a ray that escapes the scene in world direction `dir`.
     Rgb Le(Vec3f dir) const;
 
+    // For importance sampling: the image's size, a texel (times scale), and the map between
+    // world directions and the lookup coordinates (s, t) in [0, 1)^2 whose grid points
+    // ((x + 0.5) / Width(), y / (Height() - 1)) are the texels Le interpolates between.
+    int Width() const { return paddedWidth_ - 1; }
+    int Height() const { return height_; }
+    Rgb Texel(int x, int y) const {
+        return texels_[static_cast<std::size_t>(y) * paddedWidth_ + (x % Width())] * scale_;
+    }
+    Vec2f LookupFromDirection(Vec3f dir) const;
+    Vec3f DirectionFromLookup(Vec2f st) const;
+
 private:
     void Pad(int width, int height, const std::vector<Rgb>& pixels);
 
@@ -30,7 +41,7 @@ private:
     int paddedWidth_ = 0, height_ = 0;
     std::vector<Rgb> texels_;
     float scale_;
-    Transform worldToLocal_;
+    Transform worldToLocal_, localToWorld_;
 };
 
 } // namespace aether::rt

@@ -20,7 +20,9 @@ float EmittedLuminance(const EmitterDesc& e) {
 
 } // namespace
 
-EmitterTable::EmitterTable(const SceneDescription& scene, const SceneRaycaster& raycaster) {
+EmitterTable::EmitterTable(
+    const SceneDescription& scene, const SceneRaycaster& raycaster,
+    const std::vector<std::optional<EnvironmentDistribution>>& environments) {
     constexpr float kPi = std::numbers::pi_v<float>;
     shapeFirstEntry_.assign(scene.shapes.size(), -1);
     std::vector<float> weights;
@@ -60,7 +62,9 @@ EmitterTable::EmitterTable(const SceneDescription& scene, const SceneRaycaster& 
         }
         environments_.push_back(static_cast<int>(entries_.size()));
         entries_.push_back({static_cast<int>(i), -1, 0, 0, false});
-        weights.push_back(EmittedLuminance(e) * kPi * kPi * radius * radius * e.samplingWeight);
+        const float luminance =
+            environments[i] ? environments[i]->MeanLuminance() : EmittedLuminance(e);
+        weights.push_back(luminance * kPi * kPi * radius * radius * e.samplingWeight);
     }
     if (entries_.empty()) {
         return;

@@ -6,6 +6,7 @@
 // is O(log n), the probability of a given one O(1).
 #pragma once
 
+#include "integrator/environment_sampling.h"
 #include "math/piecewise_constant.h"
 #include "raycast/scene_raycaster.h"
 #include "scene/scene_description.h"
@@ -28,7 +29,9 @@ struct EmissivePrimitive {
 class EmitterTable {
 public:
     EmitterTable() = default;
-    EmitterTable(const SceneDescription& scene, const SceneRaycaster& raycaster);
+    // `environments` (per emitter) gives the environments' mean radiance.
+    EmitterTable(const SceneDescription& scene, const SceneRaycaster& raycaster,
+                 const std::vector<std::optional<EnvironmentDistribution>>& environments);
 
     bool Empty() const { return entries_.empty(); }
     // An entry and its probability, none without emitters.

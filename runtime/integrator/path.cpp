@@ -341,8 +341,10 @@ bool Path::SampleEmitterDirect(int i) {
         pdf = pmf;
         delta = true;
     } else if (e.shape < 0) {
-        next = EnvironmentVertex(UniformSphere(u));
-        pdf = pmf / (4 * kPi);
+        float pdfDirection = 0;
+        next = EnvironmentVertex(
+            scene.environments[static_cast<size_t>(e.emitter)]->Sample(u, &pdfDirection));
+        pdf = pmf * pdfDirection;
     } else if (e.sphere) {
         const Sphere sphere = *scene.raycaster.SphereShape(e.shape);
         const Vec3f from = VertexAt(i - 1).p;
@@ -423,11 +425,13 @@ float Path::StrategyPdf(StrategyId strategy, int64_t index) const {
         }
         const EmitterTable& table = context_->scene->emitterTable;
         if (target.kind == Vertex::Kind::Environment) {
-            float pmf = 0;
+            float pdf = 0;
             for (int entry : table.Environments()) {
-                pmf += table.EnvironmentPMF(table.Entry(entry).emitter);
+                const int emitter = table.Entry(entry).emitter;
+                pdf += table.EnvironmentPMF(emitter)
+                       * context_->scene->environments[static_cast<size_t>(emitter)]->Pdf(target.p);
             }
-            return pmf / (4 * kPi);
+            return pdf;
         }
         if (target.kind != Vertex::Kind::Surface || target.emitter < 0 || target.shape < 0) {
             return 0;

@@ -13,13 +13,26 @@ const SensorDesc& FirstSensor(const SceneDescription& scene) {
     return scene.sensors.front();
 }
 
+std::vector<std::optional<EnvironmentDistribution>>
+Environments(const std::vector<Emitter>& emitters) {
+    std::vector<std::optional<EnvironmentDistribution>> environments(emitters.size());
+    for (size_t i = 0; i < emitters.size(); ++i) {
+        if (std::holds_alternative<ConstantEmitter>(emitters[i])
+            || std::holds_alternative<EnvmapEmitter>(emitters[i])) {
+            environments[i].emplace(emitters[i]);
+        }
+    }
+    return environments;
+}
+
 } // namespace
 
 RenderScene::RenderScene(SceneDescription scene)
     : description(std::move(scene)), raycaster(description), textures(BuildTextures(description)),
       materials(BuildMaterials(description, textures)), emitters(BuildEmitters(description)),
-      emitterTable(description, raycaster), camera(FirstSensor(description)),
-      width(FirstSensor(description).film.width), height(FirstSensor(description).film.height) {}
+      environments(Environments(emitters)), emitterTable(description, raycaster, environments),
+      camera(FirstSensor(description)), width(FirstSensor(description).film.width),
+      height(FirstSensor(description).film.height) {}
 
 std::unique_ptr<RenderScene> BuildRenderScene(SceneDescription scene) {
     FirstSensor(scene);

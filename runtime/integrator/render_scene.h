@@ -6,12 +6,14 @@
 #include "bsdf/material.h"
 #include "emitter/emitter.h"
 #include "integrator/emitter_table.h"
+#include "integrator/environment_sampling.h"
 #include "raycast/scene_raycaster.h"
 #include "scene/scene_description.h"
 #include "sensor/thin_lens.h"
 #include "texture/texture.h"
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace aether::rt {
@@ -22,7 +24,9 @@ struct RenderScene {
     std::vector<Texture> textures;
     std::vector<Material> materials; // indexed like description.bsdfs
     std::vector<Emitter> emitters;   // indexed like description.emitters
-    EmitterTable emitterTable;       // the emissive primitives, by power
+    // Per emitter: how direct sampling picks directions towards it (environments only).
+    std::vector<std::optional<EnvironmentDistribution>> environments;
+    EmitterTable emitterTable; // the emissive primitives, by power
     // Both Mitsuba sensors: a perspective camera is a thin lens of aperture 0.
     ThinLensCamera camera;
     int width = 0, height = 0; // the film, in pixels
