@@ -20,7 +20,9 @@ float EmittedLuminance(const EmitterDesc& e) {
 
 } // namespace
 
-EmitterTable::EmitterTable(const SceneDescription& scene, const SceneRaycaster& raycaster) {
+EmitterTable::EmitterTable(
+    const SceneDescription& scene, const SceneRaycaster& raycaster,
+    const std::vector<std::optional<EnvironmentDistribution>>& environments) {
     constexpr float kPi = std::numbers::pi_v<float>;
     shapeFirstEntry_.assign(scene.shapes.size(), -1);
     std::vector<float> weights;
@@ -50,12 +52,19 @@ EmitterTable::EmitterTable(const SceneDescription& scene, const SceneRaycaster& 
     const float radius = bounds.IsEmpty() ? 1.0f : 0.5f * Length(bounds.max - bounds.min);
     for (size_t i = 0; i < scene.emitters.size(); ++i) {
         const EmitterDesc& e = scene.emitters[i];
+        if (e.type == EmitterDesc::Type::Point) {
+            entries_.push_back({static_cast<int>(i), -1, 0, 0, false, true});
+            weights.push_back(std::max(e.intensity.Luminance(), 0.0f) * 4 * kPi * e.samplingWeight);
+            continue;
+        }
         if (e.type != EmitterDesc::Type::Constant && e.type != EmitterDesc::Type::Envmap) {
             continue;
         }
         environments_.push_back(static_cast<int>(entries_.size()));
         entries_.push_back({static_cast<int>(i), -1, 0, 0, false});
-        weights.push_back(EmittedLuminance(e) * kPi * kPi * radius * radius * e.samplingWeight);
+        const float luminance =
+            environments[i] ? environments[i]->MeanLuminance() : EmittedLuminance(e);
+        weights.push_back(luminance * kPi * kPi * radius * radius * e.samplingWeight);
     }
     if (entries_.empty()) {
         return;
