@@ -71,7 +71,10 @@ TEST_CASE("the resolution option accepts WIDTHxHEIGHT and nothing else", "[drive
         return Run(
             {"render", "p.aeth", "--scene", "s.xml", "-o", "x.exr", "--resolution", resolution});
     };
-    CHECK_THAT(render("256x128").err, Catch::Matchers::Contains("not implemented yet"));
+    // Accepted: what fails then is reading the (absent) integrator.
+    const Result good = render("256x128");
+    CHECK(good.code == 1);
+    CHECK_THAT(good.err, !Catch::Matchers::Contains("WIDTHxHEIGHT"));
     for (const char* bad : {"256", "0x64", "64x", "x64", "64x064", "-64x64", "1234567x1"}) {
         INFO("--resolution " << bad);
         CHECK_THAT(render(bad).err, Catch::Matchers::Contains("WIDTHxHEIGHT"));
