@@ -11,6 +11,7 @@
 #include "texture/texture.h"
 
 #include <array>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -29,6 +30,13 @@ public:
     }
     BsdfFlags Flags() const { return bsdf_.Flags(); }
     bool Textured() const { return count_ > 0; }
+    // The Bsdf at uv without a copy when nothing is textured; else At(uv) in `scratch`.
+    const Bsdf& AtOrShared(Vec2f uv, std::optional<Bsdf>& scratch) const {
+        if (count_ == 0) {
+            return bsdf_;
+        }
+        return scratch.emplace(At(uv));
+    }
 
 private:
     struct Binding {

@@ -290,7 +290,9 @@ bool Path::SampleBsdfBounce(int i) {
     if (q < 1 && !(context_->sampler->Get1D() < q)) {
         return false;
     }
-    const Bsdf bsdf = context_->scene->materials[static_cast<size_t>(v.material)].At(v.uv);
+    std::optional<Bsdf> scratch;
+    const Bsdf& bsdf =
+        context_->scene->materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
     const Vec3f wo = v.shading.ToLocal(Normalize(before.p - v.p));
     const std::optional<BsdfSample> s = SampleBsdfDirection(bsdf, wo, context_->sampler->Get2D());
     if (!s || !(s->pdf > 0)) {
@@ -374,7 +376,8 @@ bool Path::SampleEmitterDirect(int i) {
 
     float jacobian = 0;
     const Vec3f w = Towards(v, next, &jacobian);
-    const Bsdf bsdf = scene.materials[static_cast<size_t>(v.material)].At(v.uv);
+    std::optional<Bsdf> scratch;
+    const Bsdf& bsdf = scene.materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
     const Vec3f wo = v.shading.ToLocal(Normalize(before.p - v.p));
     const Vec3f wi = v.shading.ToLocal(w);
     const Rgb beta = SlotAt(i - 1).beta * bsdf.Eval(wo, wi) * (std::abs(wi.z) * jacobian / pdf);
@@ -414,7 +417,9 @@ float Path::StrategyPdf(StrategyId strategy, int64_t index) const {
         const Vertex& before = VertexAt(i - 2);
         float jacobian = 0;
         const Vec3f w = Towards(v, target, &jacobian);
-        const Bsdf bsdf = context_->scene->materials[static_cast<size_t>(v.material)].At(v.uv);
+        std::optional<Bsdf> scratch;
+    const Bsdf& bsdf =
+        context_->scene->materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
         const float pdf = BsdfDirectionPdf(bsdf, v.shading.ToLocal(Normalize(before.p - v.p)),
                                            v.shading.ToLocal(w));
         return RouletteProbability(i) * pdf * jacobian;
