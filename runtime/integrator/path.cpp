@@ -418,8 +418,8 @@ float Path::StrategyPdf(StrategyId strategy, int64_t index) const {
         float jacobian = 0;
         const Vec3f w = Towards(v, target, &jacobian);
         std::optional<Bsdf> scratch;
-    const Bsdf& bsdf =
-        context_->scene->materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
+        const Bsdf& bsdf =
+            context_->scene->materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
         const float pdf = BsdfDirectionPdf(bsdf, v.shading.ToLocal(Normalize(before.p - v.p)),
                                            v.shading.ToLocal(w));
         return RouletteProbability(i) * pdf * jacobian;
