@@ -30,6 +30,7 @@ add_subdirectory(endpoints)
 add_subdirectory(symbolic)
 add_subdirectory(stats)
 add_subdirectory(render_host)
+add_subdirectory(render)
 
 # aeth_add_library in a project of its own: builds, no-op rebuild, an edited import rebuilds.
 add_test(NAME cmake.aeth_add_library

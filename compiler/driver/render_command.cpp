@@ -29,6 +29,7 @@ struct RenderOptions {
     std::vector<std::string> includeDirs;
     std::string scene;
     std::vector<std::string> outputs;
+    std::vector<std::string> stderrOutputs;
     // Unset options fall back to the scene's own settings (sampler, integrator, film).
     std::optional<int> spp;
     std::optional<int> maxDepth;
@@ -114,6 +115,7 @@ ExitCode RunRender(const RenderOptions& opts, std::ostream& err) {
     };
     request.scene = opts.scene;
     request.outputs = opts.outputs;
+    request.stderrOutputs = opts.stderrOutputs;
     request.spp = opts.spp;
     request.maxDepth = opts.maxDepth;
     request.seed = opts.seed;
@@ -139,6 +141,11 @@ Subcommand AddRenderCommand(CLI::App& aethc) {
                     "Output image (.exr, .png, .pfm or .hdr); repeat -o for several formats")
         ->required()
         ->allow_extra_args(false) // `-o a.png b.aeth`: b.aeth is the integrator
+        ->check(kImageFile)
+        ->type_name("IMAGE");
+    cmd->add_option("--stderr-image", opts->stderrOutputs,
+                    "Also write each pixel's standard error (of the mean of its samples) to IMAGE")
+        ->allow_extra_args(false)
         ->check(kImageFile)
         ->type_name("IMAGE");
     cmd->add_option("-I", opts->includeDirs, "Add DIR to the module search path")->type_name("DIR");

@@ -7,8 +7,10 @@
 #include <tbb/task_arena.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <mutex>
 #include <ostream>
@@ -75,6 +77,9 @@ Image Render(const RenderOptions& options, const PixelRadianceFunction& radiance
              RenderStats* stats) {
     const int w = options.width, h = options.height, tile = options.tileSize;
     Image image{w, h, 3, std::vector<float>(static_cast<std::size_t>(w) * h * 3)};
+    if (options.standardError) {
+        *options.standardError = image;
+    }
     const int tilesX = (w + tile - 1) / tile, tilesY = (h + tile - 1) / tile;
     ProgressBar progress(log, options.progress, static_cast<long long>(tilesX) * tilesY);
     tbb::combinable<EstimatorStats> perThread;
@@ -104,6 +109,9 @@ Image Render(const RenderOptions& options, const PixelRadianceFunction& radiance
                         for (int y = ty * tile; y < Min(h, (ty + 1) * tile); ++y) {
                             for (int x = tx * tile; x < Min(w, (tx + 1) * tile); ++x) {
                                 Rgb sum(0);
+                                // Second moments in double: a float sum of squares loses the
+                                // variance of a bright pixel to cancellation.
+                                double squares[3] = {0, 0, 0};
                                 int taken = 0;
                                 for (; taken < options.samplesPerPixel && !cancelled(); ++taken) {
                                     sampler.StartPixelSample(x, y, static_cast<uint32_t>(taken));
@@ -112,13 +120,30 @@ Image Render(const RenderOptions& options, const PixelRadianceFunction& radiance
                                                       static_cast<float>(y) + jitter.y};
                                     // The radiance function returns an estimate already;
                                     // Estimate with p = 1 only drops non-finite ones.
-                                    sum += Estimate(radiance(x, y, pFilm, sampler), 1, counts);
+                                    const Rgb value =
+                                        Estimate(radiance(x, y, pFilm, sampler), 1, counts);
+                                    sum += value;
+                                    for (int c = 0; c < 3; ++c) {
+                                        squares[c] += static_cast<double>(value[c]) * value[c];
+                                    }
                                 }
                                 float* p = &image.pixels[(static_cast<std::size_t>(y) * w + x) * 3];
                                 const Rgb mean = taken > 0 ? sum / static_cast<float>(taken) : sum;
                                 p[0] = mean.r;
                                 p[1] = mean.g;
                                 p[2] = mean.b;
+                                if (options.standardError && taken > 1) {
+                                    float* e =
+                                        &options.standardError
+                                             ->pixels[(static_cast<std::size_t>(y) * w + x) * 3];
+                                    const double n = taken;
+                                    for (int c = 0; c < 3; ++c) {
+                                        const double m = static_cast<double>(sum[c]) / n;
+                                        const double variance =
+                                            std::max(0.0, (squares[c] - n * m * m) / (n - 1));
+                                        e[c] = static_cast<float>(std::sqrt(variance / n));
+                                    }
+                                }
                             }
                         }
                         progress.Advance();

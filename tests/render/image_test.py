@@ -1,20 +1,25 @@
 """image_test.py AETHC INTEGRATOR.aeth SCENE.xml MODE [options]
 
-Renders SCENE with `aethc render` in BATCHES independently seeded batches (their spread gives
-each pixel's standard error) and checks the mean image. MODE is one of:
+Renders SCENE with `aethc render` (each pixel's standard error from the spread of its samples,
+`--stderr-image`) and checks the image. MODE is one of:
 
   --reference NAME   against tests/render/references/NAME.exr and NAME-stderr.exr (Mitsuba 3):
                      at least 99 % of pixel-channels within 3 sigma (sigma combining both
-                     standard errors), relMSE at most --relmse, no NaN or Inf; and the first
-                     batch is the same bit for bit with 1 and 2 threads.
-  --furnace          every pixel's exact value is 1: the image mean is 1 within 0.5 %.
-  --against OTHER    another integrator on the same scene and settings: the same z-test.
+                     standard errors) at --spp, relMSE at most --relmse at --relmse-spp, no
+                     NaN or Inf; and the image is the same bit for bit with 1 and 2 threads.
+  --furnace VALUE    every pixel's exact value is VALUE: the image mean is VALUE within 0.5 %.
+  --against OTHER    another integrator on the same scene and settings: the same z-test
+                     (--max-depth is given to INTEGRATOR only).
 
 Thresholds. The z-test: for a correct renderer z = (a - b) / sigma is close to standard normal,
-so 0.27 % of pixel-channels lie beyond 3 sigma. Sigma itself is estimated (from 32 batches here,
-16 in the references), which makes z's tails Student-t like: an unbiased render of the Cornell
-box has 0.6-0.7 % beyond 3 sigma with 32 batches (1.2 % with 8, which is why 8 are too few).
-99 % leaves that room, while a bias of a few percent over a region fails it. relMSE =
+so 0.27 % of pixel-channels lie beyond 3 sigma. Sigma itself is estimated (from 256 samples per
+pixel here, from 16 batches in the references), and path tracing's distributions are skewed
+(rare bright paths), which fattens z's tails; 99 % leaves room for that, while a bias of a few
+percent over a region fails it. The skew matters at low sample counts: on the Veach scene, light
+reflected by the near-mirror plates onto the walls arrives through rare paths, and at 256 spp
+1.4 % of pixel-channels lay beyond 3 sigma, nearly all on the low side (the sample mean of a
+right-skewed distribution is usually below its expectation, and its spread underestimated),
+against 0.6 % at 1024 spp; hence the z-test's 1024 spp, and relMSE at 256 spp as asked. relMSE =
 mean((a - b)^2 / (b^2 + 0.01)), the usual definition; 0.01 at 256 spp is what an unbiased
 path tracer reaches on these scenes with room (the Cornell box gives about 0.002). The furnace
 scene's radiance is exactly 1; at 32 x 32 pixels and 64 spp the mean's standard error is below
@@ -37,10 +42,12 @@ def read_exr(path):
     return np.array(mi.Bitmap(path), dtype=np.float64)[:, :, :3]
 
 
-def render(args, integrator, out, seed, spp, threads=None):
+def render(args, integrator, out, seed, spp, threads=None, stderr_out=None, depth=True):
     cmd = [args.aethc, "render", integrator, "--scene", args.scene, "-o", out,
            "--spp", str(spp), "--seed", str(seed)]
-    if args.max_depth is not None:
+    if stderr_out:
+        cmd += ["--stderr-image", stderr_out]
+    if args.max_depth is not None and depth:
         cmd += ["--max-depth", str(args.max_depth)]
     if args.resolution:
         cmd += ["--resolution", args.resolution]
@@ -53,13 +60,11 @@ def render(args, integrator, out, seed, spp, threads=None):
     return read_exr(out)
 
 
-def batches(args, integrator, tmp):
-    images = np.stack([render(args, integrator, os.path.join(tmp, "b%d.exr" % seed),
-                              1000 + seed, args.spp // args.batches)
-                       for seed in range(args.batches)])
-    mean = images.mean(axis=0)
-    stderr = images.std(axis=0, ddof=1) / np.sqrt(args.batches)
-    return mean, stderr
+def render_with_error(args, integrator, tmp, depth=True):
+    name = os.path.basename(integrator)
+    mean = render(args, integrator, os.path.join(tmp, name + ".exr"), 1000, args.spp,
+                  stderr_out=os.path.join(tmp, name + "-stderr.exr"), depth=depth)
+    return mean, read_exr(os.path.join(tmp, name + "-stderr.exr"))
 
 
 def z_test(name, a, sa, b, sb, keep=None):
@@ -88,10 +93,10 @@ def main(argv):
     parser.add_argument("scene")
     mode = parser.add_mutually_exclusive_group(required=True)
     mode.add_argument("--reference")
-    mode.add_argument("--furnace", action="store_true")
+    mode.add_argument("--furnace", type=float)
     mode.add_argument("--against")
-    parser.add_argument("--spp", type=int, default=256)
-    parser.add_argument("--batches", type=int, default=32)
+    parser.add_argument("--spp", type=int, default=1024)
+    parser.add_argument("--relmse-spp", type=int, default=256)
     parser.add_argument("--max-depth", type=int)
     parser.add_argument("--resolution")
     parser.add_argument("--relmse", type=float, default=0.01)
@@ -100,16 +105,16 @@ def main(argv):
 
     ok = True
     with tempfile.TemporaryDirectory() as tmp:
-        mean, stderr = batches(args, args.integrator, tmp)
+        mean, stderr = render_with_error(args, args.integrator, tmp)
         if not np.isfinite(mean).all():
             print("the image has NaN or Inf pixels")
             ok = False
-        if args.furnace:
+        if args.furnace is not None:
             m = mean.mean()
-            print("furnace: mean %.5f (needed: 1 +- 0.005)" % m)
-            ok = ok and abs(m - 1) <= 0.005
+            print("furnace: mean %.5f (needed: %g within 0.5 %%)" % (m, args.furnace))
+            ok = ok and abs(m - args.furnace) <= 0.005 * args.furnace
         elif args.against:
-            other, other_stderr = batches(args, args.against, tmp)
+            other, other_stderr = render_with_error(args, args.against, tmp, depth=False)
             ok = z_test("against %s" % os.path.basename(args.against), mean, stderr, other,
                         other_stderr, args.keep) and ok
         else:
@@ -120,13 +125,17 @@ def main(argv):
             if ref.shape != mean.shape:
                 sys.exit("the reference is %s, the render %s" % (ref.shape, mean.shape))
             ok = z_test(args.reference, mean, stderr, ref, ref_stderr, args.keep) and ok
-            relmse = np.mean((mean - ref) ** 2 / (ref * ref + 0.01))
-            print("relMSE %.5f at %d spp (needed: at most %g)" % (relmse, args.spp, args.relmse))
+            low = render(args, args.integrator, os.path.join(tmp, "relmse.exr"), 2000,
+                         args.relmse_spp)
+            relmse = np.mean((low - ref) ** 2 / (ref * ref + 0.01))
+            print("relMSE %.5f at %d spp (needed: at most %g)" % (relmse, args.relmse_spp,
+                                                                  args.relmse))
+            if not np.isfinite(low).all():
+                print("the %d spp image has NaN or Inf pixels" % args.relmse_spp)
+                ok = False
             ok = ok and relmse <= args.relmse
-            one = render(args, args.integrator, os.path.join(tmp, "t1.exr"), 1000,
-                         args.spp // args.batches, threads=1)
-            two = render(args, args.integrator, os.path.join(tmp, "t2.exr"), 1000,
-                         args.spp // args.batches, threads=2)
+            one = render(args, args.integrator, os.path.join(tmp, "t1.exr"), 7, 16, threads=1)
+            two = render(args, args.integrator, os.path.join(tmp, "t2.exr"), 7, 16, threads=2)
             same = np.array_equal(one, two)
             print("1 and 2 threads: %s" % ("the same image" if same else "different images"))
             ok = ok and same

@@ -32,6 +32,15 @@ REFERENCES = {
                 dict(resx=32, resy=32, spp=256, max_depth=-1)),
     "veach-mis": ("tests/render/scenes/veach-mis.xml",
                   dict(resx=128, resy=96, spp=4096, max_depth=4)),
+    # Direct illumination (max depth 2), for examples/integrators/direct.aeth.
+    "cornell-box-direct": ("examples/scenes/cornell-box/scene.xml",
+                           dict(resx=128, resy=128, spp=4096, max_depth=2)),
+    "veach-mis-direct": ("tests/render/scenes/veach-mis.xml",
+                         dict(resx=128, resy=96, spp=4096, max_depth=2)),
+    "envmap": ("tests/render/scenes/envmap.xml",
+               dict(resx=96, resy=64, spp=4096, max_depth=3)),
+    "materials": ("tests/render/scenes/materials.xml",
+                  dict(resx=96, resy=64, spp=4096, max_depth=6)),
 }
 
 

@@ -117,7 +117,11 @@ int Render(const RenderRequest& request, std::ostream& err) {
     const IntegratorState state = CreateState(plugin, *scene, values);
 
     rt::RenderStats stats;
-    rt::Image image;
+    rt::Image image, standardError;
+    CheckOutputDirectories(request.stderrOutputs);
+    if (!request.stderrOutputs.empty()) {
+        options.standardError = &standardError;
+    }
     {
         const InterruptScope interrupt;
         options.cancel = &InterruptScope::Flag();
@@ -130,6 +134,7 @@ int Render(const RenderRequest& request, std::ostream& err) {
     }
     if (!stats.cancelled) {
         WriteImages(request.outputs, image);
+        WriteImages(request.stderrOutputs, standardError);
         return ToInt(ExitCode::Success);
     }
     if (!request.savePartial) {
@@ -137,6 +142,7 @@ int Render(const RenderRequest& request, std::ostream& err) {
         return ToInt(ExitCode::Interrupted);
     }
     WriteImages(request.outputs, image);
+    WriteImages(request.stderrOutputs, standardError);
     err << "aethc: interrupted: wrote the partial image\n";
     return ToInt(ExitCode::Interrupted);
 }

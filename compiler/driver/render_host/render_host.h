@@ -30,6 +30,8 @@ struct RenderRequest {
     int threads = 0;           // 0: all cores
     // On SIGINT, write the image rendered so far rather than nothing.
     bool savePartial = false;
+    // Images of each pixel's standard error (of its mean over its samples), if any.
+    std::vector<std::string> stderrOutputs;
     std::vector<std::string> compiler; // the C++ compiler's command; empty: $CXX, else c++
     std::string runtimeIncludeDir;     // the headers the plugin includes
     std::filesystem::path cacheDir;    // empty: DefaultIntegratorCacheDir()

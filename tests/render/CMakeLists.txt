@@ -1,0 +1,36 @@
+# Image tests: integrators written in the language, rendered by aethc, against Mitsuba 3's
+# references (references/, made by make_references.py), against exact values (the furnace) and
+# against each other. image_test.py documents the statistics and thresholds. Compiled
+# integrators go into a cache inside the build tree.
+set(aether_image_test ${AETHER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/image_test.py $<TARGET_FILE:aethc>)
+set(aether_integrators ${PROJECT_SOURCE_DIR}/examples/integrators)
+set(aether_scenes ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
+set(aether_cornell ${PROJECT_SOURCE_DIR}/examples/scenes/cornell-box/scene.xml)
+
+# aether_image_test(NAME INTEGRATOR SCENE ARGS...)
+function(aether_image_test name integrator scene)
+    add_test(NAME render.${name}
+        COMMAND ${aether_image_test} ${aether_integrators}/${integrator}.aeth ${scene} ${ARGN})
+    set_tests_properties(render.${name} PROPERTIES
+        ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache"
+        RESOURCE_LOCK aether_render_cpu)
+endfunction()
+
+aether_image_test(cornell-box.path path ${aether_cornell}
+    --reference cornell-box --resolution 128x128 --max-depth 8 --spp 512)
+aether_image_test(cornell-box.direct direct ${aether_cornell}
+    --reference cornell-box-direct --resolution 128x128)
+aether_image_test(veach-mis.path path ${aether_scenes}/veach-mis.xml
+    --reference veach-mis --max-depth 4)
+aether_image_test(veach-mis.direct direct ${aether_scenes}/veach-mis.xml
+    --reference veach-mis-direct)
+aether_image_test(envmap.path path ${aether_scenes}/envmap.xml --reference envmap --max-depth 3)
+aether_image_test(materials.path path ${aether_scenes}/materials.xml
+    --reference materials --max-depth 6)
+# Exact values: radiance 1 at unlimited depth; 1/2 + 1/2 · 1/2 = 0.75 with one bounce.
+aether_image_test(furnace.path path ${aether_scenes}/furnace.xml --furnace 1 --max-depth -1
+    --spp 256)
+aether_image_test(furnace.direct direct ${aether_scenes}/furnace.xml --furnace 0.75 --spp 256)
+# The path tracer limited to one bounce and the direct-lighting integrator estimate the same.
+aether_image_test(direct-agrees-with-path path ${aether_cornell} --against
+    ${aether_integrators}/direct.aeth --resolution 64x64 --max-depth 2 --spp 256)
