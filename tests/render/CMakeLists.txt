@@ -34,3 +34,12 @@ aether_image_test(furnace.direct direct ${aether_scenes}/furnace.xml --furnace 0
 # The path tracer limited to one bounce and the direct-lighting integrator estimate the same.
 aether_image_test(direct-agrees-with-path path ${aether_cornell} --against
     ${aether_integrators}/direct.aeth --resolution 64x64 --max-depth 2 --spp 256)
+
+# README's demo command, as written there (paths relative to the repository root, which a
+# directory of the build tree stands in for), writes both images.
+add_test(NAME render.readme-demo
+    COMMAND sh -c "rm -rf demo && mkdir demo && cd demo && ln -s \"$2\"/examples examples && \"$1\" render examples/integrators/path.aeth --scene examples/scenes/cornell-box/scene.xml --spp 64 -o cornell.png -o cornell.exr && test -s cornell.png && test -s cornell.exr" demo $<TARGET_FILE:aethc> ${PROJECT_SOURCE_DIR}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(render.readme-demo PROPERTIES
+    ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache"
+    RESOURCE_LOCK aether_render_cpu)
