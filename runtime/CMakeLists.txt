@@ -59,6 +59,9 @@ aether_add_unit_tests(aether_rt_tests
         estimator/estimator_test.cpp
         film/film_test.cpp
         film/splat_film_test.cpp
+        integrator/bsdf_sampling_test.cpp
+        integrator/emitter_table_test.cpp
+        integrator/path_test.cpp
         math/frame_test.cpp
         math/piecewise_constant_test.cpp
         math/transform_test.cpp
