@@ -32,10 +32,13 @@ struct SpherePoint {
     float pdf;
 };
 
+// The cosine of the cone's half angle; -1 for p inside the sphere or on it (within 1e-4 of the
+// radius squared, since a point computed on the sphere may round to either side of it, and
+// just outside, the cone is a hemisphere whose nearest hit is p itself).
 float SphereConeCos(const Sphere& sphere, Vec3f p) {
     const float d2 = LengthSquared(sphere.center - p);
     const float r2 = sphere.radius * sphere.radius;
-    return d2 > r2 ? std::sqrt(std::max(0.0f, 1 - r2 / d2)) : -1.0f;
+    return d2 > r2 * (1 + 1e-4f) ? std::sqrt(std::max(0.0f, 1 - r2 / d2)) : -1.0f;
 }
 
 std::optional<SpherePoint> SampleSphereCone(const Sphere& sphere, Vec3f p, Vec2f u) {
@@ -313,7 +316,14 @@ bool Path::SampleBsdfBounce(int i) {
     VertexAt(i) = next;
     Slot& slot = SlotAt(i);
     slot.delta = s->delta;
-    slot.pdf = q * s->pdf * (s->delta ? 1.0f : jacobian);
+    // The memoized density is the one StrategyPdf gives at the vertex (the direction from the
+    // vertices, not the sampled one the ray left the offset origin in), so that a candidate's
+    // own density and another's evaluation of it agree; the throughput keeps the sample's own
+    // weight, which is what makes the estimate unbiased.
+    slot.pdf = s->delta ? q * s->pdf : DensityAt(StrategyId::BsdfBounce, i);
+    if (!(slot.pdf > 0)) {
+        return false;
+    }
     slot.beta = SlotAt(i - 1).beta * s->weight * (1 / q);
     return true;
 }
@@ -370,9 +380,15 @@ bool Path::SampleEmitterDirect(int i) {
     const Vertex& before = VertexAt(i - 2);
     VertexAt(i) = next;
     Slot& slot = SlotAt(i);
-    slot.pdf = pdf;
     slot.delta = delta;
+    // As for the bounce: the density StrategyPdf gives at the point, which for an environment
+    // sums over every environment emitter that could have produced the direction.
+    slot.pdf = delta ? pdf : DensityAt(StrategyId::EmitterDirect, i);
     slot.beta = Rgb(0);
+    if (!(slot.pdf > 0)) {
+        return false;
+    }
+    pdf = slot.pdf;
 
     float jacobian = 0;
     const Vec3f w = Towards(v, next, &jacobian);
@@ -398,9 +414,10 @@ bool Path::SampleEmitterDirect(int i) {
 
 float Path::StrategyPdf(StrategyId strategy, int64_t index) const {
     const int i = static_cast<int>(index);
-    if (i < 0 || i >= vertexCount_) {
-        return 0;
-    }
+    return i >= 0 && i < vertexCount_ ? DensityAt(strategy, i) : 0.0f;
+}
+
+float Path::DensityAt(StrategyId strategy, int i) const {
     const Vertex& target = VertexAt(i);
     switch (strategy) {
     case StrategyId::SensorPosition:

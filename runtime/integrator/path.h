@@ -109,6 +109,8 @@ private:
     // The vertex the ray from vertex `from` in direction `w` reaches, if any.
     bool Trace(int from, Vec3f w, Vertex* v) const;
     float RouletteProbability(int i) const;
+    // StrategyPdf for a vertex i that exists, sampled or being sampled.
+    float DensityAt(StrategyId strategy, int i) const;
 
     const PathContext* context_;
     int slotCount_ = 0, vertexCount_ = 0;
