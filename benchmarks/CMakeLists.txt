@@ -22,3 +22,25 @@ aeth_add_library(aether_bench_stdlib PRECISION f32 NAMESPACE aeth::generated
         ${PROJECT_SOURCE_DIR}/stdlib/bsdf/microfacet.aeth)
 aether_add_benchmark(bench_sampling SOURCES sampling_bench.cpp hand_written_sampling.cpp
     DEPENDS aether_bench_stdlib)
+
+# Whole renders: the path tracer aethc generates from examples/integrators/path.aeth (its
+# plugin source, compiled in) against the same estimator written by hand. Both integrator
+# translation units get -O2, the level `aethc render` compiles plugins with; the runtime they
+# call is the release build's either way.
+set(path_tracer_dir "${CMAKE_CURRENT_BINARY_DIR}/path_tracer.aeth")
+add_custom_command(
+    OUTPUT "${path_tracer_dir}/path.integrator.cpp"
+    BYPRODUCTS "${path_tracer_dir}/path.h" "${path_tracer_dir}/path.cpp"
+    COMMAND aethc compile "${PROJECT_SOURCE_DIR}/examples/integrators/path.aeth"
+            -o "${path_tracer_dir}" --depfile "${path_tracer_dir}/path.d"
+    DEPENDS "${PROJECT_SOURCE_DIR}/examples/integrators/path.aeth" aethc
+    DEPFILE "${path_tracer_dir}/path.d"
+    COMMENT "aethc compile examples/integrators/path.aeth"
+    VERBATIM)
+add_executable(bench_path_tracer path_tracer_bench.cpp hand_written_path.cpp
+    "${path_tracer_dir}/path.integrator.cpp")
+target_link_libraries(bench_path_tracer PRIVATE aether_rt aether_warnings)
+target_compile_definitions(bench_path_tracer PRIVATE
+    AETHER_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+set_source_files_properties(hand_written_path.cpp "${path_tracer_dir}/path.integrator.cpp"
+    PROPERTIES COMPILE_OPTIONS -O2)
