@@ -1,6 +1,7 @@
 #include "hand_written_path.h"
 
 #include "emitter/area.h"
+#include "emitter/point.h"
 #include "estimator/mis.h"
 #include "integrator/bsdf_sampling.h"
 #include "raycast/visibility.h"
@@ -49,13 +50,58 @@ Rgb Emitted(const rt::RenderScene& scene, const rt::SurfaceHit& hit, Vec3f w) {
     return area ? area->L(hit.ng, w) : Rgb(0);
 }
 
-// The solid-angle density with which emitter sampling picks a given environment direction.
-float EnvironmentLightPdf(const rt::EmitterTable& table) {
-    float pmf = 0;
+// The solid-angle density with which emitter sampling picks environment direction w.
+float EnvironmentLightPdf(const rt::RenderScene& scene, Vec3f w) {
+    const rt::EmitterTable& table = scene.emitterTable;
+    float pdf = 0;
     for (int entry : table.Environments()) {
-        pmf += table.EnvironmentPMF(table.Entry(entry).emitter);
+        const int emitter = table.Entry(entry).emitter;
+        pdf += table.EnvironmentPMF(emitter)
+               * scene.environments[static_cast<size_t>(emitter)]->Pdf(w);
     }
-    return pmf / (4 * kPi);
+    return pdf;
+}
+
+// Sphere lights are sampled through the cone they subtend at the shading point (pbrt-v4's
+// Sphere::Sample): the cosine of the cone's half-angle, negative from inside the sphere.
+float ConeCosMax(const rt::Sphere& sphere, Vec3f p) {
+    const float sin2 = sphere.radius * sphere.radius / rt::LengthSquared(sphere.center - p);
+    return sin2 < 1 ? std::sqrt(1 - sin2) : -1.0f;
+}
+
+// A point of the visible cap, uniform in the cone's solid angle: its outward normal.
+Vec3f SampleCone(const rt::Sphere& sphere, Vec3f p, float cosMax, Vec2f u) {
+    const float sinMax2 = 1 - cosMax * cosMax;
+    const float cosTheta = 1 + (cosMax - 1) * u.x;
+    const float sinTheta2 = 1 - cosTheta * cosTheta;
+    // The angle at the sphere's centre between the axis and the point the direction reaches.
+    const float cosAlpha = sinTheta2 / std::sqrt(sinMax2)
+                           + cosTheta * std::sqrt(std::max(0.0f, 1 - sinTheta2 / sinMax2));
+    const float sinAlpha = std::sqrt(std::max(0.0f, 1 - cosAlpha * cosAlpha));
+    const float phi = 2 * kPi * u.y;
+    const rt::Frame frame = rt::Frame::FromZ(rt::Normalize(p - sphere.center));
+    return frame.ToWorld({sinAlpha * std::cos(phi), sinAlpha * std::sin(phi), cosAlpha});
+}
+
+// The density per unit area of the cone sampling above at point x of the sphere (0 on the cap
+// hidden from p), given that the sphere was chosen.
+float ConeDensity(const rt::Sphere& sphere, float cosMax, Vec3f p, Vec3f x) {
+    const Vec3f d = p - x;
+    const float dist2 = rt::LengthSquared(d);
+    const float cosLight = rt::Dot(rt::Normalize(x - sphere.center), d) / std::sqrt(dist2);
+    return cosLight > 0 ? cosLight / (2 * kPi * (1 - cosMax) * dist2) : 0.0f;
+}
+
+// The density per unit area with which emitter sampling from p picks the emitter point x that
+// a ray found.
+float SurfaceLightPdf(const rt::RenderScene& scene, const rt::SurfaceHit& hit, Vec3f p, Vec3f x) {
+    if (const std::optional<rt::Sphere> sphere = scene.raycaster.SphereShape(hit.shape)) {
+        const float cosMax = ConeCosMax(*sphere, p);
+        if (cosMax >= 0) {
+            return scene.emitterTable.ShapePMF(hit.shape, 0) * ConeDensity(*sphere, cosMax, p, x);
+        }
+    }
+    return scene.emitterTable.AreaDensity(hit.shape, hit.primitive);
 }
 
 // Where the tracer counts its rays: NoRays compiles to nothing (the measured tracer).
@@ -86,10 +132,15 @@ Rgb SampleEmitter(Rays& rays, const rt::RenderScene& scene, Vec3f p, const rt::S
         return Rgb(0);
     }
     const rt::EmissivePrimitive& e = table.Entry(*entry);
-    if (e.shape < 0) {
-        const Vec3f w = UniformSphere(u);
+    if (e.shape < 0 && !e.point) {
+        float pdfDirection = 0;
+        const Vec3f w =
+            scene.environments[static_cast<size_t>(e.emitter)]->Sample(u, &pdfDirection);
+        const float lightPdf = pmf * pdfDirection; // per unit solid angle
         const Vec3f wi = at.shading.ToLocal(w);
-        const float lightPdf = pmf / (4 * kPi);
+        if (!(lightPdf > 0)) {
+            return Rgb(0);
+        }
         const Rgb f = bsdf.Eval(wo, wi) * (std::abs(wi.z) / lightPdf);
         const Rgb le = rt::EnvironmentLe(scene.emitters, w);
         if (f.IsBlack() || le.IsBlack()) {
@@ -102,37 +153,55 @@ Rgb SampleEmitter(Rays& rays, const rt::RenderScene& scene, Vec3f p, const rt::S
         const float bsdfPdf = q * rt::BsdfDirectionPdf(bsdf, wo, wi);
         return f * le * rt::PowerHeuristic(1, lightPdf, 1, bsdfPdf);
     }
-    rt::SurfaceHit light;
-    Vec3f pl;
-    if (e.sphere) {
-        const rt::Sphere sphere = *scene.raycaster.SphereShape(e.shape);
-        const Vec3f n = UniformSphere(u);
-        light = scene.raycaster.SphereSurface(e.shape, n);
-        pl = sphere.center + n * sphere.radius;
+    // The light point, its normal (0 for a point light), radiance towards p and density per
+    // unit area (for a point light its probability: no other strategy reaches it).
+    Vec3f pl, nl;
+    Rgb le;
+    float lightPdf = pmf;
+    if (e.point) {
+        const auto& light =
+            std::get<rt::PointEmitter>(scene.emitters[static_cast<size_t>(e.emitter)]);
+        pl = light.Position();
+        le = light.Intensity();
     } else {
-        // Uniform in area: the square root folds the unit square onto the triangle.
-        const float s = std::sqrt(u.x);
-        const float b1 = 1 - s, b2 = u.y * s;
-        light = scene.raycaster.TriangleSurface(e.shape, e.primitive, b1, b2);
-        pl = light.p0 * (1 - b1 - b2) + light.p1 * b1 + light.p2 * b2;
+        rt::SurfaceHit light;
+        if (e.sphere) {
+            const rt::Sphere sphere = *scene.raycaster.SphereShape(e.shape);
+            const float cosMax = ConeCosMax(sphere, p);
+            const Vec3f n = cosMax < 0 ? UniformSphere(u) : SampleCone(sphere, p, cosMax, u);
+            light = scene.raycaster.SphereSurface(e.shape, n);
+            pl = sphere.center + n * sphere.radius;
+            lightPdf = pmf * (cosMax < 0 ? 1 / e.area : ConeDensity(sphere, cosMax, p, pl));
+        } else {
+            // Uniform in area: the square root folds the unit square onto the triangle.
+            const float s = std::sqrt(u.x);
+            const float b1 = 1 - s, b2 = u.y * s;
+            light = scene.raycaster.TriangleSurface(e.shape, e.primitive, b1, b2);
+            pl = light.p0 * (1 - b1 - b2) + light.p1 * b1 + light.p2 * b2;
+            lightPdf = pmf / e.area;
+        }
+        nl = light.ng;
+        le = Emitted(scene, light, rt::Normalize(p - pl));
     }
-    const float lightPdf = pmf / e.area; // per unit area
     const Vec3f d = pl - p;
     const float dist2 = rt::LengthSquared(d);
     if (!(dist2 > 0) || !(lightPdf > 0)) {
         return Rgb(0);
     }
     const Vec3f w = d / std::sqrt(dist2);
-    const float jacobian = rt::AbsDot(light.ng, w) / dist2; // solid angle at p to area at pl
-    const Rgb le = Emitted(scene, light, -w);
+    // From solid angle at p to area at pl (to a point light's intensity: 1 / d²).
+    const float jacobian = (e.point ? 1.0f : rt::AbsDot(nl, w)) / dist2;
     const Vec3f wi = at.shading.ToLocal(w);
     const Rgb f = bsdf.Eval(wo, wi) * (std::abs(wi.z) * jacobian / lightPdf);
     if (f.IsBlack() || le.IsBlack()) {
         return Rgb(0);
     }
     rays.Shadow();
-    if (!Unoccluded(scene.raycaster, p, at.ng, pl, light.ng)) {
+    if (!Unoccluded(scene.raycaster, p, at.ng, pl, nl)) {
         return Rgb(0);
+    }
+    if (e.point) {
+        return f * le;
     }
     const float bsdfPdf = q * rt::BsdfDirectionPdf(bsdf, wo, wi) * jacobian;
     return f * le * rt::PowerHeuristic(1, lightPdf, 1, bsdfPdf);
@@ -169,24 +238,22 @@ Rgb Radiance(Rays& rays, const rt::RenderScene& scene, int maxDepth, Vec2f pFilm
             break;
         }
         const std::optional<rt::BsdfSample> s = SampleBsdfDirection(bsdf, wo, sampler.Get2D());
-        if (!s || !(s->pdf > 0)) {
+        if (!s || !(s->pdf > 0) || s->weight.IsBlack()) {
             break;
         }
-        const Rgb f = bsdf.Eval(wo, s->wi);
-        if (f.IsBlack()) {
-            break;
-        }
-        beta *= f * (std::abs(s->wi.z) / (q * s->pdf));
-        const float bsdfPdf = q * s->pdf; // per unit solid angle
+        beta *= s->weight * (1 / q);
+        // Per unit solid angle; a Dirac lobe's direction no emitter sample can find.
+        const float bsdfPdf = q * s->pdf;
         const Vec3f w = hit->shading.ToWorld(s->wi);
         ray = {OffsetRayOrigin(p, rt::PointError(p), hit->ng, w), w};
         rays.Closest();
         hit = scene.raycaster.Intersect(ray);
         if (!hit) {
             if (environment) {
-                const float lightPdf = EnvironmentLightPdf(scene.emitterTable);
-                L += beta * rt::EnvironmentLe(scene.emitters, w)
-                     * rt::PowerHeuristic(1, bsdfPdf, 1, lightPdf);
+                const float weight =
+                    s->delta ? 1.0f
+                             : rt::PowerHeuristic(1, bsdfPdf, 1, EnvironmentLightPdf(scene, w));
+                L += beta * rt::EnvironmentLe(scene.emitters, w) * weight;
             }
             break;
         }
@@ -197,12 +264,14 @@ Rgb Radiance(Rays& rays, const rt::RenderScene& scene, int maxDepth, Vec2f pFilm
         if (!(jacobian > 0)) {
             break;
         }
-        p = next;
         if (hit->emitter >= 0) {
-            const float lightPdf = scene.emitterTable.AreaDensity(hit->shape, hit->primitive);
-            L += beta * Emitted(scene, *hit, -w)
-                 * rt::PowerHeuristic(1, bsdfPdf * jacobian, 1, lightPdf);
+            const float weight = s->delta
+                                     ? 1.0f
+                                     : rt::PowerHeuristic(1, bsdfPdf * jacobian, 1,
+                                                          SurfaceLightPdf(scene, *hit, p, next));
+            L += beta * Emitted(scene, *hit, -w) * weight;
         }
+        p = next;
     }
     return L;
 }

@@ -1,9 +1,11 @@
 // The path tracer of examples/integrators/path.aeth written by hand the way pbrt or Mitsuba
 // write one: a single loop that carries the path's throughput and keeps no vertices. Its
 // estimator has the expectation of the generated one (camera ray, then at every vertex one
-// emitter sample and one BSDF sample weighted by the power heuristic, Russian roulette after
-// five segments with q = min(0.95, max throughput), emitters chosen by power), drawn from the
-// same runtime pieces, so the two differ only in how the integrator is written.
+// emitter sample and one BSDF sample weighted by the power heuristic, weight 1 for Dirac lobes
+// and point lights, Russian roulette after five segments with q = min(0.95, max throughput)
+// and q in the BSDF sample's density, emitters chosen by power, sphere lights through their
+// cone), drawn from the same runtime pieces, so the two differ only in how the integrator is
+// written.
 #pragma once
 
 #include "integrator/render_scene.h"

@@ -26,11 +26,14 @@ import subprocess
 import sys
 import tempfile
 import time
-import xml.etree.ElementTree as ET
 
 import numpy as np
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+sys.path.insert(0, os.path.join(ROOT, "tests", "render"))
+# The scene with a box filter, as the references are rendered: Aether's render loop filters
+# with a box.
+from make_references import prepared_scene  # noqa: E402
 LIBLLVM = "/usr/lib/llvm-19/lib/libLLVM-19.so"
 
 
@@ -43,20 +46,6 @@ def read_exr(path):
     if mi.variant() is None:
         mi.set_variant("scalar_rgb")
     return np.array(mi.Bitmap(path), dtype=np.float64)[:, :, :3]
-
-
-def prepared_scene(path):
-    """The scene's XML with a box filter, as a temporary file beside the scene (so that its
-    relative file names still resolve): Aether's render loop filters with a box."""
-    tree = ET.parse(path)
-    for film in tree.getroot().iter("film"):
-        for rfilter in film.findall("rfilter"):
-            film.remove(rfilter)
-        ET.SubElement(film, "rfilter", {"type": "box"})
-    handle, name = tempfile.mkstemp(suffix=".xml", dir=os.path.dirname(path))
-    with os.fdopen(handle, "wb") as f:
-        tree.write(f)
-    return name
 
 
 # --- Mitsuba, in its own process -------------------------------------------------------------
