@@ -137,12 +137,12 @@ def run_bench(args, threads, spp, integrators, out_dir):
         sys.exit("%s failed (%d):\n%s%s" % (args.bench, result.returncode, result.stdout,
                                             result.stderr))
     runs = {}
-    for m in re.finditer(r"^result (\S+) threads \d+ samples_per_s (\S+) seconds (\S+)$",
-                         result.stdout, re.M):
+    for m in re.finditer(r"^result (\S+) threads \d+ samples_per_s (\S+) seconds (\S+) "
+                         r"samples_per_cpu_s (\S+)$", result.stdout, re.M):
         name = m.group(1)
         image = read_exr(os.path.join(out_dir, "%s-%dt.exr" % (name, threads)))
         runs[name] = dict(seconds=float(m.group(3)), samples_per_s=float(m.group(2)),
-                          image=image)
+                          samples_per_cpu_s=float(m.group(4)), image=image)
     return runs
 
 
@@ -199,8 +199,11 @@ def main(args):
                     runs["aethc render"].append(run_aethc(args, threads, args.spp, tmp))
                 for variant in args.variants:
                     r = run_mitsuba(args, variant, threads, args.spp)
-                    runs[variant].append(dict(seconds=r["timed"]["seconds"],
-                                              samples_per_s=r["timed"]["samples_per_s"],
+                    timed = r["timed"]
+                    runs[variant].append(dict(seconds=timed["seconds"],
+                                              samples_per_s=timed["samples_per_s"],
+                                              samples_per_cpu_s=timed["samples_per_s"]
+                                              / timed["cpu_per_wall"],
                                               relmse=r["timed"].get("relmse"),
                                               cpu_per_wall=r["timed"]["cpu_per_wall"]))
                     if "jit_ms" in r["first"]:
@@ -209,6 +212,8 @@ def main(args):
                     "%s %.3f s" % (n, runs[n][-1]["seconds"]) for n in names)), flush=True)
 
             med = {n: statistics.median(r["samples_per_s"] for r in runs[n]) for n in names}
+            cpu = {n: statistics.median(r["samples_per_cpu_s"] for r in runs[n])
+                   if all("samples_per_cpu_s" in r for r in runs[n]) else None for n in names}
             seconds = {n: statistics.median(r["seconds"] for r in runs[n]) for n in names}
             target = seconds[baseline]
             table = []
@@ -232,17 +237,18 @@ def main(args):
                     r = run_bench(args, threads, spp_eq, [n], tmp)[n]
                     eq = dict(spp=spp_eq, seconds=r["seconds"], relmse=relmse(r["image"],
                                                                                reference))
-                table.append((n, med[n], seconds[n], e, eq, med[baseline] / med[n]))
+                table.append((n, med[n], cpu[n], seconds[n], e, eq, med[baseline] / med[n]))
 
             print("\nthreads %d (medians of %d; equal time: %.3f s, the time of %s at %d spp)"
                   % (threads, args.repetitions, target, baseline, args.spp))
-            print("| renderer | M samples/s | s at %d spp | relMSE at %d spp | spp at equal "
-                  "time | s | relMSE at equal time | %s / this (samples/s) |"
+            print("| renderer | M samples/s | M samples per CPU-s | s at %d spp | relMSE at %d spp "
+                  "| spp at equal time | s | relMSE at equal time | %s / this (samples/s) |"
                   % (args.spp, args.spp, baseline))
-            print("|---|---|---|---|---|---|---|---|")
-            for n, rate, secs, e, eq, ratio in table:
-                print("| %s | %.3f | %.3f | %s | %d | %.3f | %s | %.3f |"
-                      % (n, rate * 1e-6, secs, "%.5f" % e if e is not None else "-", eq["spp"],
+            print("|---|---|---|---|---|---|---|---|---|")
+            for n, rate, cpu_rate, secs, e, eq, ratio in table:
+                print("| %s | %.3f | %s | %.3f | %s | %d | %.3f | %s | %.3f |"
+                      % (n, rate * 1e-6, "%.3f" % (cpu_rate * 1e-6) if cpu_rate else "-", secs,
+                         "%.5f" % e if e is not None else "-", eq["spp"],
                          eq["seconds"], "%.5f" % eq["relmse"] if eq["relmse"] is not None
                          else "-", ratio))
             for n in args.variants:

@@ -29,6 +29,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
 #include <filesystem>
 #include <memory>
@@ -180,9 +181,17 @@ private:
 
 struct Run {
     rt::Image image;
-    double seconds = 0;
+    double seconds = 0, cpuSeconds = 0;
     uint64_t samples = 0;
 };
+
+// The process's CPU time: on a machine other work shares, samples per CPU-second move less
+// than samples per wall-clock second.
+double CpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 double Median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -227,6 +236,7 @@ int Main(const Options& o) {
         std::ostringstream log;
         rt::RenderStats stats;
         Run run;
+        const double cpu = CpuSeconds();
         if (integrator == "generated") {
             run.image = rt::Render(
                 options,
@@ -245,6 +255,7 @@ int Main(const Options& o) {
                 },
                 log, &stats);
         }
+        run.cpuSeconds = CpuSeconds() - cpu;
         run.seconds = stats.seconds;
         run.samples = stats.samples;
         return run;
@@ -268,34 +279,41 @@ int Main(const Options& o) {
     }
     const size_t n = o.integrators.size();
     for (int threads : o.threads) {
-        std::vector<std::vector<double>> rates(n);
-        std::vector<double> ratios;
+        // Per integrator and repetition: samples per wall-clock second and per CPU-second.
+        std::vector<std::vector<double>> rates(n), cpuRates(n);
+        std::vector<double> ratios, cpuRatios;
         std::vector<Run> last(n);
         // A warm-up render each, untimed: first-touch page faults, thread start-up.
         for (const std::string& integrator : o.integrators) {
             render(integrator, threads, 1);
         }
         for (int r = 0; r < o.repetitions; ++r) {
-            std::vector<double> rate(n);
             for (size_t k = 0; k < n; ++k) {
                 // Odd repetitions run the integrators in reverse order.
                 const size_t i = r % 2 ? n - 1 - k : k;
                 last[i] = render(o.integrators[i], threads, o.spp);
-                rate[i] = static_cast<double>(last[i].samples) / last[i].seconds;
-                rates[i].push_back(rate[i]);
+                const auto samples = static_cast<double>(last[i].samples);
+                rates[i].push_back(samples / last[i].seconds);
+                cpuRates[i].push_back(samples / last[i].cpuSeconds);
             }
             if (n == 2) {
-                ratios.push_back(rate[0] / rate[1]);
+                ratios.push_back(rates[0].back() / rates[1].back());
+                cpuRatios.push_back(cpuRates[0].back() / cpuRates[1].back());
             }
         }
         for (size_t i = 0; i < n; ++i) {
             const double median = Median(rates[i]);
-            std::printf("threads %d: %-12s %.4f M samples/s (median of %d; %.3f s per render)\n",
+            std::printf("threads %d: %-12s %.4f M samples/s (median of %d; %.3f s per render), "
+                        "%.4f M samples per CPU-s; runs (M/s):",
                         threads, o.integrators[i].c_str(), median * 1e-6, o.repetitions,
-                        static_cast<double>(last[i].samples) / median);
-            std::printf("result %s threads %d samples_per_s %.6e seconds %.6f\n",
+                        static_cast<double>(last[i].samples) / median, Median(cpuRates[i]) * 1e-6);
+            for (double rate : rates[i]) {
+                std::printf(" %.4f", rate * 1e-6);
+            }
+            std::printf("\nresult %s threads %d samples_per_s %.6e seconds %.6f "
+                        "samples_per_cpu_s %.6e\n",
                         o.integrators[i].c_str(), threads, median,
-                        static_cast<double>(last[i].samples) / median);
+                        static_cast<double>(last[i].samples) / median, Median(cpuRates[i]));
             if (!o.reference.empty()) {
                 const double e = RelMse(last[i].image, referenceImage);
                 std::printf("threads %d: %-12s relMSE against the reference %.5f at %d spp\n",
@@ -312,10 +330,11 @@ int Main(const Options& o) {
         }
         if (n == 2) {
             std::printf("threads %d: %s / %s = %.3f (median of per-repetition ratios; ratio "
-                        "of medians %.3f)\n",
+                        "of medians %.3f; per CPU-s %.3f)\n",
                         threads, o.integrators[0].c_str(), o.integrators[1].c_str(), Median(ratios),
-                        Median(rates[0]) / Median(rates[1]));
-            std::printf("result ratio threads %d %.4f\n", threads, Median(ratios));
+                        Median(rates[0]) / Median(rates[1]), Median(cpuRatios));
+            std::printf("result ratio threads %d %.4f cpu %.4f\n", threads, Median(ratios),
+                        Median(cpuRatios));
             std::printf("threads %d: relMSE(%s, %s) = %.5f at %d spp\n", threads,
                         o.integrators[0].c_str(), o.integrators[1].c_str(),
                         RelMse(last[0].image, last[1].image), o.spp);
