@@ -297,9 +297,7 @@ RayCounts CountHandWrittenPathRays(const rt::RenderScene& scene, int maxDepth, i
     rt::RenderStats stats;
     rt::Render(
         options,
-        [&](Vec2f pFilm, rt::Sampler& sampler) {
-            const int x = std::clamp(static_cast<int>(std::floor(pFilm.x)), 0, width - 1);
-            const int y = std::clamp(static_cast<int>(std::floor(pFilm.y)), 0, height - 1);
+        [&](int x, int y, Vec2f pFilm, rt::Sampler& sampler) {
             return Radiance(rays, scene, maxDepth, pFilm, x, y, sampler);
         },
         log, &stats);

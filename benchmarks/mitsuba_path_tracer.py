@@ -156,11 +156,14 @@ def run_aethc(args, threads, spp, out_dir):
     if result.returncode != 0:
         sys.exit("aethc render failed (%d):\n%s%s" % (result.returncode, result.stdout,
                                                      result.stderr))
-    m = re.search(r"in ([0-9.]+) s \(([0-9.]+) M samples/s", result.stdout + result.stderr)
+    m = re.search(r"in ([0-9.]+) s \([0-9.]+ M samples/s", result.stdout + result.stderr)
     if not m:
         sys.exit("no summary line in the output of aethc render:\n" + result.stdout
                  + result.stderr)
-    return dict(seconds=float(m.group(1)), samples_per_s=float(m.group(2)) * 1e6,
+    # The rate from the time, which has more digits than the printed rate.
+    width, height = map(int, args.resolution.split("x"))
+    seconds = float(m.group(1))
+    return dict(seconds=seconds, samples_per_s=width * height * spp / seconds,
                 image=read_exr(out))
 
 

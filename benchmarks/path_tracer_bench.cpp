@@ -142,11 +142,6 @@ int SceneMaxDepth(const rt::SceneDescription& scene) {
     return rt::ReadMaxDepth(reader);
 }
 
-// The pixel a film position lies in; x + a jitter just below 1 can round to x + 1.
-int PixelOf(float p, int size) {
-    return std::clamp(static_cast<int>(std::floor(p)), 0, size - 1);
-}
-
 // The generated integrator, created through its plugin table as the render host does.
 class GeneratedIntegrator {
 public:
@@ -240,18 +235,15 @@ int Main(const Options& o) {
         if (integrator == "generated") {
             run.image = rt::Render(
                 options,
-                [&](rt::Vec2f pFilm, rt::Sampler& sampler) {
-                    return generated(PixelOf(pFilm.x, o.width), PixelOf(pFilm.y, o.height), pFilm,
-                                     sampler);
+                [&](int x, int y, rt::Vec2f pFilm, rt::Sampler& sampler) {
+                    return generated(x, y, pFilm, sampler);
                 },
                 log, &stats);
         } else {
             run.image = rt::Render(
                 options,
-                [&](rt::Vec2f pFilm, rt::Sampler& sampler) {
-                    return bench::HandWrittenPathRadiance(*scene, maxDepth, pFilm,
-                                                          PixelOf(pFilm.x, o.width),
-                                                          PixelOf(pFilm.y, o.height), sampler);
+                [&](int x, int y, rt::Vec2f pFilm, rt::Sampler& sampler) {
+                    return bench::HandWrittenPathRadiance(*scene, maxDepth, pFilm, x, y, sampler);
                 },
                 log, &stats);
         }
