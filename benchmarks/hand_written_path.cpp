@@ -63,10 +63,11 @@ float EnvironmentLightPdf(const rt::RenderScene& scene, Vec3f w) {
 }
 
 // Sphere lights are sampled through the cone they subtend at the shading point (pbrt-v4's
-// Sphere::Sample): the cosine of the cone's half-angle, negative from inside the sphere.
+// Sphere::Sample): the cosine of the cone's half-angle, negative from inside the sphere and
+// from points on it (which round to either side), which sample it by area instead.
 float ConeCosMax(const rt::Sphere& sphere, Vec3f p) {
     const float sin2 = sphere.radius * sphere.radius / rt::LengthSquared(sphere.center - p);
-    return sin2 < 1 ? std::sqrt(1 - sin2) : -1.0f;
+    return sin2 * (1 + 1e-4f) < 1 ? std::sqrt(1 - sin2) : -1.0f;
 }
 
 // A point of the visible cap, uniform in the cone's solid angle: its outward normal.
@@ -136,7 +137,8 @@ Rgb SampleEmitter(Rays& rays, const rt::RenderScene& scene, Vec3f p, const rt::S
         float pdfDirection = 0;
         const Vec3f w =
             scene.environments[static_cast<size_t>(e.emitter)]->Sample(u, &pdfDirection);
-        const float lightPdf = pmf * pdfDirection; // per unit solid angle
+        // The radiance is every environment's: the density is their mixture's.
+        const float lightPdf = pdfDirection > 0 ? EnvironmentLightPdf(scene, w) : 0.0f;
         const Vec3f wi = at.shading.ToLocal(w);
         if (!(lightPdf > 0)) {
             return Rgb(0);
