@@ -1,5 +1,7 @@
 #include "integrator/environment_sampling.h"
 
+#include "math/sampling.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -10,13 +12,6 @@ namespace aether::rt {
 namespace {
 
 constexpr float kPi = std::numbers::pi_v<float>;
-
-Vec3f UniformSphereDirection(Vec2f u) {
-    const float z = 1 - 2 * u.x;
-    const float r = std::sqrt(std::max(0.0f, 1 - z * z));
-    const float phi = 2 * kPi * u.y;
-    return {r * std::cos(phi), r * std::sin(phi), z};
-}
 
 // The largest sin(π t) over [t0, t1] within [0, 1].
 float MaxSin(float t0, float t1) {
@@ -66,7 +61,7 @@ EnvironmentDistribution::EnvironmentDistribution(const Emitter& emitter) {
 Vec3f EnvironmentDistribution::Sample(Vec2f u, float* pdf) const {
     if (!table_) {
         *pdf = 1 / (4 * kPi);
-        return UniformSphereDirection(u);
+        return SampleUniformSphere(u);
     }
     float tablePdf = 0;
     const Vec2f cell = table_->Sample(u, &tablePdf);

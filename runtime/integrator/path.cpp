@@ -3,6 +3,7 @@
 #include "emitter/area.h"
 #include "emitter/point.h"
 #include "integrator/bsdf_sampling.h"
+#include "math/sampling.h"
 #include "raycast/visibility.h"
 
 #include <algorithm>
@@ -15,13 +16,6 @@ namespace aether::rt {
 namespace {
 
 constexpr float kPi = std::numbers::pi_v<float>;
-
-Vec3f UniformSphere(Vec2f u) {
-    const float z = 1 - 2 * u.x;
-    const float r = std::sqrt(std::max(0.0f, 1 - z * z));
-    const float phi = 2 * kPi * u.y;
-    return {r * std::cos(phi), r * std::sin(phi), z};
-}
 
 // A point on the sphere's part visible from p, through the cone of directions it subtends
 // there (uniform in that solid angle, as pbrt-v4 samples sphere lights), with its density per
@@ -361,7 +355,7 @@ bool Path::SampleEmitterDirect(int i) {
         const Sphere sphere = *scene.raycaster.SphereShape(e.shape);
         const Vec3f from = VertexAt(i - 1).p;
         const std::optional<SpherePoint> cone = SampleSphereCone(sphere, from, u);
-        const Vec3f n = cone ? cone->n : UniformSphere(u);
+        const Vec3f n = cone ? cone->n : SampleUniformSphere(u);
         next = SurfaceVertex(scene.raycaster.SphereSurface(e.shape, n),
                              sphere.center + n * sphere.radius);
         pdf = pmf * (cone ? cone->pdf : 1 / e.area);

@@ -3,6 +3,7 @@
 
 #include "math/vector.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -24,6 +25,15 @@ inline Vec2f SampleUniformDiskConcentric(Vec2f u) {
         phi = 0.5f * kPi - phi;
     }
     return {r * std::cos(phi), r * std::sin(phi)};
+}
+
+// Uniform directions on the unit sphere (density 1 / (4π)).
+inline Vec3f SampleUniformSphere(Vec2f u) {
+    constexpr float kPi = std::numbers::pi_v<float>;
+    const float z = 1 - 2 * u.x;
+    const float r = std::sqrt(std::max(0.0f, 1 - z * z));
+    const float phi = 2 * kPi * u.y;
+    return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
 } // namespace aether::rt

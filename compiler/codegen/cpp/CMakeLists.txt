@@ -1,6 +1,7 @@
 # The C++ backend: strategies (as symbolic forms) to one header and one source per module.
 aether_add_library(aether_codegen_cpp
     SOURCES
+        cpp_keywords.cpp
         scalarize.cpp
         expression_emitter.cpp
         spelling.cpp

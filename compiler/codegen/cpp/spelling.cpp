@@ -1,5 +1,6 @@
 #include "codegen/cpp/spelling.h"
 
+#include "codegen/cpp/cpp_keywords.h"
 #include "symbolic/simplify.h"
 
 #include <algorithm>
@@ -15,18 +16,9 @@ using symbolic::Shape;
 std::string CppName(const std::string& name) {
     static const std::set<std::string> reserved = {
         // Names of the generated code.
-        "u", "n", "value", "Float", "Vec2", "Vec3", "Vec4", "Mat3", "Table1D", "Table2D", "pdf",
-        "warpDensity", "kPi", "SafeSqrt", "SafeAsin", "SafeAcos", "Sign", "std", "aether",
-        // C++ keywords that are identifiers in the language.
-        "alignas", "alignof", "and", "asm", "auto", "bitand", "bitor", "bool", "break", "case",
-        "catch", "char", "class", "compl", "concept", "const", "consteval", "constexpr",
-        "constinit", "continue", "co_await", "co_return", "co_yield", "decltype", "default",
-        "delete", "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern",
-        "false", "float", "for", "friend", "goto", "if", "inline", "int", "long", "mutable",
-        "namespace", "new", "noexcept", "not", "nullptr", "operator", "or", "private", "protected",
-        "public", "register", "requires", "return", "short", "signed", "sizeof", "static", "struct",
-        "switch", "template", "this", "throw", "true", "try", "typedef", "typeid", "typename",
-        "union", "unsigned", "using", "virtual", "void", "volatile", "while", "xor"};
+        "u",        "n",        "value",   "Float", "Vec2",        "Vec3", "Vec4",
+        "Mat3",     "Table1D",  "Table2D", "pdf",   "warpDensity", "kPi",  "SafeSqrt",
+        "SafeAsin", "SafeAcos", "Sign",    "std",   "aether"};
     // Temporaries are t0, t1, ...; choice tables, their probabilities and items choice0,
     // pmf0, item0, ...; tables' samples, densities and inverses warp0, warp0Pdf, unwarped0.
     const auto numbered = [&](const std::string& prefix) {
@@ -38,7 +30,7 @@ std::string CppName(const std::string& name) {
                            || numbered("item") || numbered("warp") || numbered("unwarped")
                            || (name.size() > 7 && name.compare(0, 4, "warp") == 0
                                && name.compare(name.size() - 3, 3, "Pdf") == 0);
-    return reserved.count(name) || generated ? name + "_" : name;
+    return reserved.count(name) || generated || IsCppKeyword(name) ? name + "_" : name;
 }
 
 std::string TypeOf(Shape shape) {

@@ -4,4 +4,4 @@ aether_add_library(aether_codegen_integrator
         cpp_names.cpp
         runtime_strategies.cpp
         integrator_emitter.cpp
-    DEPENDS aether_frontend aether_sema)
+    DEPENDS aether_frontend aether_sema aether_codegen_cpp)
