@@ -18,11 +18,13 @@ add_test(NAME render_host.plugin_interrupted
 set_tests_properties(render_host.plugin_renders render_host.plugin_interrupted
     PROPERTIES ENVIRONMENT "${aether_render_host_env}")
 
-# The same through aethc with the language's path tracer: SIGINT stops it within a second.
+# The same through aethc with the language's path tracer: SIGINT stops it within a second. Few
+# samples per pixel and many pixels, so that however loaded the machine, the pixels finished
+# before the signal are more than a handful (the render loop takes a pixel's samples in turn).
 add_test(NAME render_host.aethc_interrupted
     COMMAND ${AETHER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.py
             ${CMAKE_CURRENT_BINARY_DIR}/aethc-interrupted --ready-after 1.5 --warm-up
-            --long "--resolution 64x64 --spp 100000" --
+            --long "--resolution 256x256 --spp 2000" --
             $<TARGET_FILE:aethc> render ${PROJECT_SOURCE_DIR}/examples/integrators/path.aeth
             --scene ${PROJECT_SOURCE_DIR}/examples/scenes/cornell-box/scene.xml)
 set_tests_properties(render_host.aethc_interrupted PROPERTIES ENVIRONMENT "${aether_render_host_env}")
