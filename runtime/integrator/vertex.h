@@ -1,6 +1,7 @@
 // A path vertex: where it lies and the locally constant record of what is there (the surface's
 // frame, material, emitter), enough to evaluate every strategy's density and the integrand
-// there. A trivial type, so that fixed-capacity paths neither construct nor zero their storage.
+// there. Its members have no initializers of their own here; Path keeps vertices in
+// uninitialized storage and every strategy sets all of them.
 #pragma once
 
 #include "math/frame.h"
