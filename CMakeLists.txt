@@ -31,6 +31,9 @@ configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/aether/version
 add_library(aether_version INTERFACE)
 target_include_directories(aether_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
 
+# Nothing in Aether reads errno after a math function; without this, every sqrt is a call.
+add_compile_options(-fno-math-errno)
+
 if(AETHER_BUILD_TESTS)
     enable_testing()
 endif()

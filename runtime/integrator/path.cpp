@@ -141,18 +141,44 @@ bool Connectable(const Vertex& v) {
 
 } // namespace
 
+int32_t PathArena::Add() {
+    if (count_ >= kBlock * static_cast<int32_t>(1 + overflow_.size())) {
+        overflow_.push_back(std::make_unique<Block>());
+    }
+    return count_++;
+}
+
+void Path::CopyFrom(const Path& other) {
+    slotCount_ = other.slotCount_;
+    vertexCount_ = other.vertexCount_;
+    failed_ = other.failed_;
+    std::copy_n(other.slots_.begin(), slotCount_, slots_.begin());
+}
+
 void Path::Append(StrategyId strategy, int64_t x, int64_t y) {
     if (slotCount_ == kCapacity) {
         return;
     }
-    SlotAt(slotCount_++) = {strategy, false, x, y, 0, Rgb(0)};
+    SlotAt(slotCount_++) = {strategy, static_cast<int32_t>(x), static_cast<int32_t>(y), -1};
 }
 
 void Path::Sample() {
+    PathArena& arena = *context_->arena;
     while (!failed_ && vertexCount_ < slotCount_) {
-        if (SampleSlot(vertexCount_)) {
+        const int i = vertexCount_;
+        const int32_t index = arena.Add();
+        PathNode& node = arena[index];
+        node.strategy = SlotAt(i).strategy;
+        node.delta = false;
+        node.hasAlternative = false;
+        node.previous = i > 0 ? SlotAt(i - 1).node : -1;
+        // Linked before sampling: densities evaluated on the way read the vertex through it.
+        SlotAt(i).node = index;
+        if (SampleSlot(i, node)) {
             ++vertexCount_;
         } else {
+            SlotAt(i).node = -1;
+            arena.RemoveLast();
             failed_ = true;
         }
     }
@@ -162,12 +188,9 @@ Path Path::Slice(int64_t i, int64_t j) const {
     Path p(*context_);
     const int begin = static_cast<int>(std::clamp<int64_t>(i, 0, slotCount_));
     const int end = static_cast<int>(std::clamp<int64_t>(j, begin, slotCount_));
-    for (int k = begin; k < end; ++k) {
-        p.SlotAt(p.slotCount_++) = SlotAt(k);
-    }
-    for (int k = begin; k < std::min(end, vertexCount_); ++k) {
-        p.VertexAt(p.vertexCount_++) = VertexAt(k);
-    }
+    std::copy(slots_.begin() + begin, slots_.begin() + end, p.slots_.begin());
+    p.slotCount_ = end - begin;
+    p.vertexCount_ = std::max(0, std::min(end, vertexCount_) - begin);
     p.failed_ = failed_ && end > vertexCount_;
     return p;
 }
@@ -175,7 +198,7 @@ Path Path::Slice(int64_t i, int64_t j) const {
 float Path::Pdf() const {
     float pdf = 1;
     for (int k = 0; k < vertexCount_; ++k) {
-        pdf *= SlotAt(k).pdf;
+        pdf *= NodeAt(k).pdf;
     }
     return Complete() ? pdf : 0.0f;
 }
@@ -184,36 +207,40 @@ Rgb Path::Contribution() const {
     if (!Complete() || vertexCount_ < 2) {
         return Rgb(0);
     }
-    const Vertex& last = VertexAt(vertexCount_ - 1);
-    const Vertex& previous = VertexAt(vertexCount_ - 2);
-    const Rgb beta = SlotAt(vertexCount_ - 1).beta;
-    if (beta.IsBlack()) {
+    const PathNode& last = NodeAt(vertexCount_ - 1);
+    if (last.beta.IsBlack()) {
         return Rgb(0);
     }
-    return beta * EmittedTowards(*context_->scene, last, previous);
+    return last.beta * EmittedTowards(*context_->scene, last.vertex, VertexAt(vertexCount_ - 2));
 }
 
-bool Path::SampleSlot(int i) {
-    switch (SlotAt(i).strategy) {
+Vec3f Path::Wo(int i) const {
+    const PathNode& node = NodeAt(i);
+    return node.previous == SlotAt(i - 1).node ? node.wo
+                                               : Normalize(VertexAt(i - 1).p - node.vertex.p);
+}
+
+bool Path::SampleSlot(int i, PathNode& node) {
+    switch (node.strategy) {
     case StrategyId::SensorPosition:
-        return SampleSensorPosition(i);
+        return SampleSensorPosition(i, node);
     case StrategyId::SensorDirection:
-        return SampleSensorDirection(i);
+        return SampleSensorDirection(i, node);
     case StrategyId::BsdfBounce:
-        return SampleBsdfBounce(i);
+        return SampleBsdfBounce(i, node);
     case StrategyId::EmitterDirect:
-        return SampleEmitterDirect(i);
+        return SampleEmitterDirect(i, node);
     }
     return false;
 }
 
-bool Path::SampleSensorPosition(int i) {
+bool Path::SampleSensorPosition(int i, PathNode& node) {
     if (i != 0) {
         return false;
     }
     const ThinLensCamera& camera = context_->scene->camera;
     const Vec2f u = camera.ApertureRadius() > 0 ? context_->sampler->Get2D() : Vec2f{0.5f, 0.5f};
-    Vertex& v = VertexAt(0);
+    Vertex& v = node.vertex;
     v.kind = Vertex::Kind::Sensor;
     v.p = camera.SampleLens(u);
     v.ng = camera.Forward();
@@ -221,12 +248,13 @@ bool Path::SampleSensorPosition(int i) {
     v.uv = u;
     v.material = v.emitter = v.shape = -1;
     v.primitive = 0;
-    SlotAt(0).pdf = 1;
-    SlotAt(0).beta = Rgb(1);
+    node.wo = {};
+    node.pdf = 1;
+    node.beta = Rgb(1);
     return true;
 }
 
-bool Path::SampleSensorDirection(int i) {
+bool Path::SampleSensorDirection(int i, PathNode& node) {
     if (i != 1 || VertexAt(0).kind != Vertex::Kind::Sensor) {
         return false;
     }
@@ -239,14 +267,16 @@ bool Path::SampleSensorDirection(int i) {
     const std::optional<SurfaceHit> hit =
         context_->scene->raycaster.Intersect({ray.o, ray.d, ray.tMin, ray.tMax});
     if (hit) {
-        VertexAt(1) = SurfaceVertex(*hit, ray.o + ray.d * hit->t);
+        node.vertex = SurfaceVertex(*hit, ray.o + ray.d * hit->t);
+        node.wo = Normalize(VertexAt(0).p - node.vertex.p);
     } else if (!context_->scene->emitterTable.Environments().empty()) {
-        VertexAt(1) = EnvironmentVertex(ray.d);
+        node.vertex = EnvironmentVertex(ray.d);
+        node.wo = -ray.d;
     } else {
         return false;
     }
-    SlotAt(1).pdf = 1;
-    SlotAt(1).beta = Rgb(1);
+    node.pdf = 1;
+    node.beta = Rgb(1);
     return true;
 }
 
@@ -273,16 +303,30 @@ float Path::RouletteProbability(int i) const {
     if (i - 1 < context_->rouletteDepth) {
         return 1;
     }
-    const Rgb beta = SlotAt(i - 1).beta;
+    const Rgb beta = NodeAt(i - 1).beta;
     return std::min(0.95f, std::max({beta.r, beta.g, beta.b}));
 }
 
-bool Path::SampleBsdfBounce(int i) {
+float Path::BounceDensity(int i, const Vertex& target, Vec3f* wiLocal) const {
+    const Vertex& v = VertexAt(i - 1);
+    float jacobian = 0;
+    const Vec3f w = Towards(v, target, &jacobian);
+    *wiLocal = v.shading.ToLocal(w);
+    if (!(jacobian > 0)) {
+        return 0;
+    }
+    std::optional<Bsdf> scratch;
+    const Bsdf& bsdf =
+        context_->scene->materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
+    const float pdf = BsdfDirectionPdf(bsdf, v.shading.ToLocal(Wo(i - 1)), *wiLocal);
+    return RouletteProbability(i) * pdf * jacobian;
+}
+
+bool Path::SampleBsdfBounce(int i, PathNode& node) {
     if (i < 2 || !Connectable(VertexAt(i - 1))) {
         return false;
     }
     const Vertex& v = VertexAt(i - 1);
-    const Vertex& before = VertexAt(i - 2);
     const float q = RouletteProbability(i);
     if (q < 1 && !(context_->sampler->Get1D() < q)) {
         return false;
@@ -290,39 +334,36 @@ bool Path::SampleBsdfBounce(int i) {
     std::optional<Bsdf> scratch;
     const Bsdf& bsdf =
         context_->scene->materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
-    const Vec3f wo = v.shading.ToLocal(Normalize(before.p - v.p));
+    const Vec3f wo = v.shading.ToLocal(Wo(i - 1));
     const std::optional<BsdfSample> s = SampleBsdfDirection(bsdf, wo, context_->sampler->Get2D());
-    if (!s || !(s->pdf > 0)) {
+    if (!s || !(s->pdf > 0) || s->weight.IsBlack()) {
         return false;
     }
-    if (s->weight.IsBlack()) {
+    if (!Trace(i - 1, v.shading.ToWorld(s->wi), &node.vertex)) {
         return false;
     }
-    Vertex next;
-    if (!Trace(i - 1, v.shading.ToWorld(s->wi), &next)) {
-        return false;
-    }
+    const Vertex& next = node.vertex;
     float jacobian = 0;
-    Towards(v, next, &jacobian);
+    const Vec3f w = Towards(v, next, &jacobian);
     if (!(jacobian > 0)) {
         return false;
     }
-    VertexAt(i) = next;
-    Slot& slot = SlotAt(i);
-    slot.delta = s->delta;
+    node.wo = next.kind == Vertex::Kind::Environment ? -w : Normalize(v.p - next.p);
+    node.delta = s->delta;
     // The memoized density is the one StrategyPdf gives at the vertex (the direction from the
     // vertices, not the sampled one the ray left the offset origin in), so that a candidate's
     // own density and another's evaluation of it agree; the throughput keeps the sample's own
     // weight, which is what makes the estimate unbiased.
-    slot.pdf = s->delta ? q * s->pdf : DensityAt(StrategyId::BsdfBounce, i);
-    if (!(slot.pdf > 0)) {
+    node.pdf =
+        s->delta ? q * s->pdf : q * BsdfDirectionPdf(bsdf, wo, v.shading.ToLocal(w)) * jacobian;
+    if (!(node.pdf > 0)) {
         return false;
     }
-    slot.beta = SlotAt(i - 1).beta * s->weight * (1 / q);
+    node.beta = NodeAt(i - 1).beta * s->weight * (1 / q);
     return true;
 }
 
-bool Path::SampleEmitterDirect(int i) {
+bool Path::SampleEmitterDirect(int i, PathNode& node) {
     if (i < 2 || !Connectable(VertexAt(i - 1))) {
         return false;
     }
@@ -334,9 +375,9 @@ bool Path::SampleEmitterDirect(int i) {
         return false;
     }
     const EmissivePrimitive& e = scene.emitterTable.Entry(*entry);
-    Vertex next;
+    Vertex& next = node.vertex;
     float pdf = 0;
-    bool delta = false;
+    bool evaluated = false; // pdf is the one DensityAt gives
     if (e.point) {
         const auto& light = std::get<PointEmitter>(scene.emitters[static_cast<size_t>(e.emitter)]);
         next = EnvironmentVertex({0, 0, 1});
@@ -345,7 +386,7 @@ bool Path::SampleEmitterDirect(int i) {
         next.ng = {};
         next.emitter = e.emitter;
         pdf = pmf;
-        delta = true;
+        node.delta = true;
     } else if (e.shape < 0) {
         float pdfDirection = 0;
         next = EnvironmentVertex(
@@ -365,32 +406,36 @@ bool Path::SampleEmitterDirect(int i) {
         const float b1 = 1 - s, b2 = u.y * s;
         const SurfaceHit hit = scene.raycaster.TriangleSurface(e.shape, e.primitive, b1, b2);
         next = SurfaceVertex(hit, hit.p0 * (1 - b1 - b2) + hit.p1 * b1 + hit.p2 * b2);
-        pdf = pmf / e.area;
+        pdf = scene.emitterTable.AreaDensity(e.shape, e.primitive);
+        evaluated = true;
     }
     if (!(pdf > 0)) {
         return false;
     }
     const Vertex& v = VertexAt(i - 1);
-    const Vertex& before = VertexAt(i - 2);
-    VertexAt(i) = next;
-    Slot& slot = SlotAt(i);
-    slot.delta = delta;
     // As for the bounce: the density StrategyPdf gives at the point, which for an environment
     // sums over every environment emitter that could have produced the direction.
-    slot.pdf = delta ? pdf : DensityAt(StrategyId::EmitterDirect, i);
-    slot.beta = Rgb(0);
-    if (!(slot.pdf > 0)) {
+    node.pdf = node.delta || evaluated ? pdf : DensityAt(StrategyId::EmitterDirect, i);
+    node.beta = Rgb(0);
+    if (!(node.pdf > 0)) {
         return false;
     }
-    pdf = slot.pdf;
-
     float jacobian = 0;
     const Vec3f w = Towards(v, next, &jacobian);
+    node.wo = next.kind == Vertex::Kind::Environment ? -w : Normalize(v.p - next.p);
     std::optional<Bsdf> scratch;
     const Bsdf& bsdf = scene.materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
-    const Vec3f wo = v.shading.ToLocal(Normalize(before.p - v.p));
+    const Vec3f wo = v.shading.ToLocal(Wo(i - 1));
     const Vec3f wi = v.shading.ToLocal(w);
-    const Rgb beta = SlotAt(i - 1).beta * bsdf.Eval(wo, wi) * (std::abs(wi.z) * jacobian / pdf);
+    // The bounce density of the same vertex, which MIS compares this one with: a point light
+    // has none (no direction reaches it), like DensityAt says.
+    node.hasAlternative = true;
+    node.alternative = StrategyId::BsdfBounce;
+    node.alternativePdf = node.delta || !(jacobian > 0)
+                              ? 0.0f
+                              : RouletteProbability(i) * BsdfDirectionPdf(bsdf, wo, wi) * jacobian;
+    const Rgb beta =
+        NodeAt(i - 1).beta * bsdf.Eval(wo, wi) * (std::abs(wi.z) * jacobian / node.pdf);
     // The segment was not found by a ray: its visibility is part of the integrand, tested only
     // where the rest of the contribution is not 0.
     if (beta.IsBlack() || EmittedTowards(scene, next, v).IsBlack()) {
@@ -401,7 +446,7 @@ bool Path::SampleEmitterDirect(int i) {
             ? !scene.raycaster.Occluded({OffsetRayOrigin(v.p, PointError(v.p), v.ng, w), w})
             : Unoccluded(scene.raycaster, v.p, v.ng, next.p, next.ng);
     if (visible) {
-        slot.beta = beta;
+        node.beta = beta;
     }
     return true;
 }
@@ -409,6 +454,24 @@ bool Path::SampleEmitterDirect(int i) {
 float Path::StrategyPdf(StrategyId strategy, int64_t index) const {
     const int i = static_cast<int>(index);
     return i >= 0 && i < vertexCount_ ? DensityAt(strategy, i) : 0.0f;
+}
+
+float Path::MemoizedPdf(StrategyId strategy, int64_t index) const {
+    const int i = static_cast<int>(index);
+    if (i < 0 || i >= vertexCount_) {
+        return 0;
+    }
+    const PathNode& node = NodeAt(i);
+    // Memos hold only while the vertex follows the one it was sampled after.
+    if (i == 0 || node.previous == SlotAt(i - 1).node) {
+        if (strategy == node.strategy) {
+            return node.pdf;
+        }
+        if (node.hasAlternative && strategy == node.alternative) {
+            return node.alternativePdf;
+        }
+    }
+    return DensityAt(strategy, i);
 }
 
 float Path::DensityAt(StrategyId strategy, int i) const {
@@ -424,16 +487,8 @@ float Path::DensityAt(StrategyId strategy, int i) const {
             || (target.kind == Vertex::Kind::Surface && target.shape < 0)) {
             return 0;
         }
-        const Vertex& v = VertexAt(i - 1);
-        const Vertex& before = VertexAt(i - 2);
-        float jacobian = 0;
-        const Vec3f w = Towards(v, target, &jacobian);
-        std::optional<Bsdf> scratch;
-        const Bsdf& bsdf =
-            context_->scene->materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
-        const float pdf = BsdfDirectionPdf(bsdf, v.shading.ToLocal(Normalize(before.p - v.p)),
-                                           v.shading.ToLocal(w));
-        return RouletteProbability(i) * pdf * jacobian;
+        Vec3f wi;
+        return BounceDensity(i, target, &wi);
     }
     case StrategyId::EmitterDirect: {
         if (i < 2 || !Connectable(VertexAt(i - 1))) {
@@ -508,7 +563,7 @@ Combinations::Combinations(MisHeuristic heuristic, std::initializer_list<const P
                     // Another strategy samples a Dirac lobe's direction with probability 0.
                     const float own = path.SlotPdf(k);
                     r = own > 0 && !path.SlotDelta(k)
-                            ? r * (path.StrategyPdf(other.Strategy(k), k) / own)
+                            ? r * (path.MemoizedPdf(other.Strategy(k), k) / own)
                             : 0.0f;
                 }
             }

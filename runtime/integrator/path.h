@@ -2,8 +2,9 @@
 // sequence of slots, each reserved for one strategy and filled by sampling it, with what each
 // slot's sampling found out memoized beside its vertex: the strategy's conditional density of
 // the vertex given the slots before it, and the throughput — the integrand's factors that the
-// prefix determines divided by the prefix's density. Slicing a path keeps those memos, so a
-// path and its sub-paths never evaluate a density twice.
+// prefix determines divided by the prefix's density. Vertices and memos live once per pixel
+// sample in a PathArena; a path holds their indices, so slicing copies no vertex, and a path
+// and its sub-paths never evaluate a density twice.
 //
 // Measures: a surface vertex's density is per unit area; an environment vertex's per unit
 // solid angle. The camera's two slots (lens position, then the direction through the film)
@@ -20,8 +21,10 @@
 #include <array>
 #include <cstdint>
 #include <initializer_list>
+#include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace aether::rt {
 
@@ -34,11 +37,74 @@ enum class StrategyId : uint8_t {
     EmitterDirect,   // a point on an emitter chosen by power, for the last vertex to connect to
 };
 
-// What a pixel sample's paths share: the scene, the sampler, the film position.
+// Storage that constructing its owner leaves untouched: a path's 64 slots, or an arena's
+// nodes, would otherwise be initialized on every Path(), Slice() and pixel sample.
+template <class T>
+union Uninitialized {
+    Uninitialized() {}
+    T value;
+};
+
+// What sampling one vertex found out, kept once per pixel sample and shared by every path that
+// holds the vertex (slices copy a reference to it, not the vertex).
+struct PathNode {
+    Vertex vertex;
+    // The unit direction from the vertex towards the one before it when it was sampled (the
+    // vertices' difference, not the ray's direction, so that every density agrees on it).
+    Vec3f wo;
+    // The strategy's conditional density of the vertex given the ones before it, and whether
+    // it is a Dirac lobe's (pdf then the lobe's discrete probability).
+    float pdf;
+    bool delta;
+    StrategyId strategy;
+    // The density another strategy gives the vertex, when sampling it found that on the way
+    // (emitter sampling evaluates the BSDF there anyway, so it memoizes the bounce density).
+    bool hasAlternative;
+    StrategyId alternative;
+    float alternativePdf;
+    Rgb beta;         // throughput up to and including this vertex
+    int32_t previous; // the node before it when it was sampled (-1 for the first)
+};
+
+// The nodes of one pixel sample's paths: a fixed inline block, then heap blocks when a sample
+// needs more (the addresses of nodes never move, so paths hold plain indices).
+class PathArena {
+public:
+    PathArena() = default;
+    PathArena(const PathArena&) = delete;
+    PathArena& operator=(const PathArena&) = delete;
+
+    int32_t Add();
+    // Gives back the last node added (a sampling that failed).
+    void RemoveLast() { --count_; }
+    PathNode& operator[](int32_t i) {
+        return i < kBlock ? first_[static_cast<size_t>(i)].value : Overflow(i);
+    }
+    const PathNode& operator[](int32_t i) const { return const_cast<PathArena&>(*this)[i]; }
+    int32_t Size() const { return count_; }
+    // Forgets every node (a new pixel sample), keeping the blocks for reuse.
+    void Clear() { count_ = 0; }
+
+private:
+    static constexpr int kBlock = 64;
+    using Block = std::array<Uninitialized<PathNode>, kBlock>;
+    PathNode& Overflow(int32_t i) {
+        return (*overflow_[static_cast<size_t>(i / kBlock - 1)])[static_cast<size_t>(i % kBlock)]
+            .value;
+    }
+
+    Block first_;
+    std::vector<std::unique_ptr<Block>> overflow_;
+    int32_t count_ = 0;
+};
+
+// What a pixel sample's paths share: the scene, the sampler, the film position, the arena
+// their vertices live in.
 struct PathContext {
     const RenderScene* scene;
     Sampler* sampler;
     Vec2f pFilm;
+    PathArena* arena;
     // Russian roulette starts at this many segments (Mitsuba's rr_depth).
     int rouletteDepth = 5;
 };
@@ -48,6 +114,15 @@ public:
     static constexpr int kCapacity = 64;
 
     explicit Path(const PathContext& context) : context_(&context) {}
+    // Copies only the slots in use.
+    Path(const Path& other) : context_(other.context_) { CopyFrom(other); }
+    Path& operator=(const Path& other) {
+        if (this != &other) {
+            context_ = other.context_;
+            CopyFrom(other);
+        }
+        return *this;
+    }
 
     // Slots so far: reserved ones before sample(), sampled ones after (a sampling that fails —
     // a ray leaving a scene without environment, Russian roulette, a zero BSDF value — ends
@@ -60,7 +135,8 @@ public:
 
     const Vertex& operator[](int64_t i) const { return VertexAt(static_cast<int>(i)); }
     const Vertex& Back() const { return VertexAt(vertexCount_ - 1); }
-    // Slots [i, j) (clamped to the path); memos stay valid for prefixes (i = 0).
+    // Slots [i, j) (clamped to the path), sharing their vertices with this path; memos stay
+    // valid for prefixes (i = 0).
     Path Slice(int64_t i, int64_t j) const;
     // Whether every reserved slot holds a vertex.
     bool Complete() const { return vertexCount_ == slotCount_ && slotCount_ > 0; }
@@ -71,52 +147,52 @@ public:
     Rgb Contribution() const;
     Rgb Integrand() const { return Contribution() * Pdf(); }
 
-    // The density that `strategy` would give vertex i given the vertices before it.
+    // The density that `strategy` would give vertex i given the vertices before it, evaluated.
     float StrategyPdf(StrategyId strategy, int64_t i) const;
+    // The same from what sampling memoized where it can (the slot's own strategy, or the one
+    // its sampling evaluated on the way), evaluated otherwise. Equal to StrategyPdf.
+    float MemoizedPdf(StrategyId strategy, int64_t i) const;
     StrategyId Strategy(int64_t i) const { return SlotAt(static_cast<int>(i)).strategy; }
     // The memoized density of sampled vertex i under its own strategy, and whether it is a
-    // Dirac lobe's (which no other strategy can sample).
-    float SlotPdf(int64_t i) const { return SlotAt(static_cast<int>(i)).pdf; }
-    bool SlotDelta(int64_t i) const { return SlotAt(static_cast<int>(i)).delta; }
+    // Dirac lobe's (which no other strategy can sample); 0 and false for a slot not sampled.
+    float SlotPdf(int64_t i) const { return Sampled(i) ? NodeAt(static_cast<int>(i)).pdf : 0.0f; }
+    bool SlotDelta(int64_t i) const { return Sampled(i) && NodeAt(static_cast<int>(i)).delta; }
     int64_t SlotCount() const { return slotCount_; }
 
 private:
     struct Slot {
         StrategyId strategy;
-        bool delta; // sampled from a Dirac lobe: pdf is that lobe's discrete probability
-        int64_t x, y;
-        float pdf;
-        Rgb beta; // throughput up to and including this slot's vertex
-    };
-    // Storage that constructing a path leaves untouched: a path's 64 slots would otherwise
-    // be initialized on every Path() and Slice().
-    template <class T>
-    union Uninitialized {
-        Uninitialized() {}
-        T value;
+        int32_t x, y;
+        int32_t node; // its vertex in the arena once sampled
     };
 
+    void CopyFrom(const Path& other);
+    bool Sampled(int64_t i) const { return i >= 0 && i < vertexCount_; }
     Slot& SlotAt(int i) { return slots_[static_cast<size_t>(i)].value; }
     const Slot& SlotAt(int i) const { return slots_[static_cast<size_t>(i)].value; }
-    Vertex& VertexAt(int i) { return vertices_[static_cast<size_t>(i)].value; }
-    const Vertex& VertexAt(int i) const { return vertices_[static_cast<size_t>(i)].value; }
+    const PathNode& NodeAt(int i) const { return (*context_->arena)[SlotAt(i).node]; }
+    const Vertex& VertexAt(int i) const { return NodeAt(i).vertex; }
+    // The unit direction from vertex i towards vertex i - 1.
+    Vec3f Wo(int i) const;
 
-    bool SampleSlot(int i);
-    bool SampleSensorPosition(int i);
-    bool SampleSensorDirection(int i);
-    bool SampleBsdfBounce(int i);
-    bool SampleEmitterDirect(int i);
+    bool SampleSlot(int i, PathNode& node);
+    bool SampleSensorPosition(int i, PathNode& node);
+    bool SampleSensorDirection(int i, PathNode& node);
+    bool SampleBsdfBounce(int i, PathNode& node);
+    bool SampleEmitterDirect(int i, PathNode& node);
     // The vertex the ray from vertex `from` in direction `w` reaches, if any.
     bool Trace(int from, Vec3f w, Vertex* v) const;
     float RouletteProbability(int i) const;
-    // StrategyPdf for a vertex i that exists, sampled or being sampled.
+    // The bounce density of `target` as the successor of vertex i - 1 (whose predecessor is
+    // vertex i - 2), and the direction towards it in the shading frame there.
+    float BounceDensity(int i, const Vertex& target, Vec3f* wiLocal) const;
+    // StrategyPdf for a vertex i that exists.
     float DensityAt(StrategyId strategy, int i) const;
 
     const PathContext* context_;
     int slotCount_ = 0, vertexCount_ = 0;
     bool failed_ = false;
     std::array<Uninitialized<Slot>, kCapacity> slots_;
-    std::array<Uninitialized<Vertex>, kCapacity> vertices_;
 };
 
 // Why the strategies cannot render the scene (a material without a sampling strategy), empty

@@ -105,15 +105,17 @@ std::string Sky(const std::vector<std::string>& radiances) {
 struct Setup {
     std::unique_ptr<RenderScene> scene;
     Sampler sampler{IndependentSampler(5)};
+    std::unique_ptr<PathArena> arena = std::make_unique<PathArena>();
     PathContext context{};
     int x = 0, y = 0;
 
     explicit Setup(const std::string& xml, int rouletteDepth = 5)
         : scene(BuildRenderScene(LoadSceneDescriptionFromString(xml, "paths.xml"))) {
-        context = {scene.get(), &sampler, {0, 0}, rouletteDepth};
+        context = {scene.get(), &sampler, {0, 0}, arena.get(), rouletteDepth};
     }
     // Starts pixel sample k: its own pixel and stream, a film position jittered in the pixel.
     void Start(int k) {
+        arena->Clear();
         x = k % scene->width;
         y = (k / scene->width) % scene->height;
         sampler.StartPixelSample(x, y, static_cast<uint32_t>(k / (scene->width * scene->height)));
@@ -294,6 +296,57 @@ TEST_CASE("an emitter-completed path's density is its strategy's density: sphere
         }
     });
     CHECK(compared > 2000);
+}
+
+// Emitter sampling memoizes the bounce density of the vertex it finds, which MIS reads instead
+// of evaluating it; the memo must be that evaluation, bit for bit (both the same arithmetic),
+// on area lights, sphere lights (through the cone) and environments.
+TEST_CASE("the bounce density memoized by emitter sampling is the one StrategyPdf evaluates",
+          "[integrator][path]") {
+    for (const std::string& xml : {Box("0.7"), SphereBox(), Sky({"0.5", "1 0.5 0.25"})}) {
+        Setup s(xml);
+        int compared = 0;
+        s.ForEachDirect(500, 3, [&](const Path& cam, int64_t n, const Path& direct) {
+            if (!direct.Complete()) {
+                return;
+            }
+            ++compared;
+            CHECK(direct.MemoizedPdf(StrategyId::BsdfBounce, n)
+                  == direct.StrategyPdf(StrategyId::BsdfBounce, n));
+            CHECK(direct.MemoizedPdf(StrategyId::EmitterDirect, n) == direct.SlotPdf(n));
+            // A strategy without a memo at the slot is evaluated.
+            if (n < cam.Size()) {
+                CHECK(cam.MemoizedPdf(StrategyId::EmitterDirect, n)
+                      == cam.StrategyPdf(StrategyId::EmitterDirect, n));
+            }
+        });
+        // Every camera path's first surface vertex connects (the camera sees only surfaces).
+        CHECK(compared >= 500);
+    }
+}
+
+// Slices share their vertices with the path they come from; a slice completed by another
+// strategy gets a vertex of its own and leaves the original's untouched.
+TEST_CASE("completing a slice leaves the path it came from unchanged", "[integrator][path]") {
+    Setup s(Box("0.7"));
+    s.ForEach(200, 4, [&](const Path& cam) {
+        if (cam.Size() < 4) {
+            return;
+        }
+        const Vec3f before = cam[3].p;
+        const float pdfBefore = cam.SlotPdf(3);
+        Path direct = cam.Slice(0, 3);
+        direct.Append(StrategyId::EmitterDirect);
+        direct.Sample();
+        CHECK(cam[3].p == before);
+        CHECK(cam.SlotPdf(3) == pdfBefore);
+        CHECK(cam.Strategy(3) == StrategyId::BsdfBounce);
+        Path copy = direct;
+        CHECK(copy.Size() == direct.Size());
+        for (int64_t i = 0; i < copy.Size(); ++i) {
+            CHECK(copy[i].p == direct[i].p);
+        }
+    });
 }
 
 // A vertex on the sphere light itself lies on the boundary between the cone (outside) and

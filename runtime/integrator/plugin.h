@@ -16,7 +16,7 @@ namespace aether::rt {
 
 struct RenderScene;
 
-inline constexpr int kIntegratorAbiVersion = 1;
+inline constexpr int kIntegratorAbiVersion = 2;
 
 // One parameter the integrator declares, e.g. `max_depth: int = 6`. The host reads it from the
 // scene's <integrator> node (its Mitsuba name is the same), the command line may override it.

@@ -1,6 +1,8 @@
 #include "raycast/visibility.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace aether::rt {
@@ -10,14 +12,19 @@ namespace {
 constexpr float kRelativeError = 0x1p-17f;
 constexpr float kShadowEpsilon = 1e-4f;
 
+// One ulp further from 0 in the direction's sign (pbrt-v4's NextFloatUp/Down, on the bits:
+// std::nextafter is an out-of-line call, and this runs for every ray origin).
 float RoundAway(float value, float direction) {
-    if (direction > 0) {
-        return std::nextafter(value, std::numeric_limits<float>::infinity());
+    if (direction == 0 || !std::isfinite(value)) {
+        return value;
     }
-    if (direction < 0) {
-        return std::nextafter(value, -std::numeric_limits<float>::infinity());
+    if (value == 0) {
+        return direction > 0 ? std::numeric_limits<float>::denorm_min()
+                             : -std::numeric_limits<float>::denorm_min();
     }
-    return value;
+    // Moving away from zero adds one to the magnitude's bits; towards zero subtracts one.
+    const uint32_t bits = std::bit_cast<uint32_t>(value);
+    return std::bit_cast<float>((value > 0) == (direction > 0) ? bits + 1 : bits - 1);
 }
 
 } // namespace

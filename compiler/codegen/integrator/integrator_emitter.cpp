@@ -574,7 +574,8 @@ std::string Emitter::Emit() {
         << "aether::rt::Rgb Radiance(const void* opaque, int x, int y, aether::rt::Vec2f pFilm, "
            "aether::rt::Sampler* sampler) {\n"
         << "    const State& state = *static_cast<const State*>(opaque);\n"
-        << "    const aether::rt::PathContext context{state.scene, sampler, pFilm};\n"
+        << "    aether::rt::PathArena arena;\n"
+        << "    const aether::rt::PathContext context{state.scene, sampler, pFilm, &arena};\n"
         << "    return Pixel(state.params, context, x, y);\n}\n\n"
         << "const aether::rt::IntegratorPlugin kPlugin{aether::rt::kIntegratorAbiVersion, \""
         << integrator_.name.name << "\", " << integrator_.parameters.size()

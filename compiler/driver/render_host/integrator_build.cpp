@@ -25,7 +25,8 @@ namespace fs = std::filesystem;
 // Position-independent, optimised, assertions off: the plugin is loaded into aethc and runs
 // the render's inner loop. Symbols it leaves undefined (the runtime's functions) are resolved
 // against the renderer that loads it.
-const std::vector<std::string> kFlags = {"-std=c++20", "-O2", "-DNDEBUG", "-fPIC", "-shared"};
+const std::vector<std::string> kFlags = {"-std=c++20", "-O2",   "-fno-math-errno",
+                                         "-DNDEBUG",   "-fPIC", "-shared"};
 
 // Each part prefixed with its length, so that no two different lists of parts hash alike.
 void HashPart(Sha256& hash, std::string_view part) {
