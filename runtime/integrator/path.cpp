@@ -7,6 +7,7 @@
 #include "raycast/visibility.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -152,6 +153,7 @@ void Path::CopyFrom(const Path& other) {
     slotCount_ = other.slotCount_;
     vertexCount_ = other.vertexCount_;
     failed_ = other.failed_;
+    strategySlots_ = other.strategySlots_;
     std::copy_n(other.slots_.begin(), slotCount_, slots_.begin());
 }
 
@@ -159,6 +161,7 @@ void Path::Append(StrategyId strategy, int64_t x, int64_t y) {
     if (slotCount_ == kCapacity) {
         return;
     }
+    strategySlots_[static_cast<size_t>(strategy)] |= uint64_t{1} << slotCount_;
     SlotAt(slotCount_++) = {strategy, static_cast<int32_t>(x), static_cast<int32_t>(y), -1};
 }
 
@@ -190,6 +193,10 @@ Path Path::Slice(int64_t i, int64_t j) const {
     const int end = static_cast<int>(std::clamp<int64_t>(j, begin, slotCount_));
     std::copy(slots_.begin() + begin, slots_.begin() + end, p.slots_.begin());
     p.slotCount_ = end - begin;
+    const uint64_t kept = p.slotCount_ == 64 ? ~uint64_t{0} : (uint64_t{1} << p.slotCount_) - 1;
+    for (size_t s = 0; s < strategySlots_.size(); ++s) {
+        p.strategySlots_[s] = (strategySlots_[s] >> begin) & kept;
+    }
     p.vertexCount_ = std::max(0, std::min(end, vertexCount_) - begin);
     p.failed_ = failed_ && end > vertexCount_;
     return p;
@@ -544,32 +551,32 @@ std::string UnsupportedScene(const RenderScene& scene, std::span<const StrategyI
 Combinations::Combinations(MisHeuristic heuristic, std::initializer_list<const Path*> paths) {
     const int n = std::min(static_cast<int>(paths.size()), kMaxCandidates);
     const Path* const* candidates = paths.begin();
-    std::array<float, kMaxCandidates> ratios{};
+    std::array<float, kMaxCandidates> ratios; // [0, n) set for each candidate below
     for (int i = 0; i < n; ++i) {
         const Path& path = *candidates[i];
         if (!path.Complete()) {
             continue;
         }
-        // ratios[j]: candidate j's density of this path over this candidate's own.
+        // ratios[j]: candidate j's density of this path over this candidate's own, a product
+        // over the slots where their strategies differ (equal ones give equal factors).
         for (int j = 0; j < n; ++j) {
             const Path& other = *candidates[j];
-            if (other.SlotCount() != path.SlotCount()) {
-                ratios[static_cast<size_t>(j)] = 0;
+            if (j == i || other.SlotCount() != path.SlotCount()) {
+                ratios[static_cast<size_t>(j)] = j == i ? 1.0f : 0.0f;
                 continue;
             }
             float r = 1;
-            for (int64_t k = 0; k < path.SlotCount() && r > 0; ++k) {
-                if (other.Strategy(k) != path.Strategy(k)) {
-                    // Another strategy samples a Dirac lobe's direction with probability 0.
-                    const float own = path.SlotPdf(k);
-                    r = own > 0 && !path.SlotDelta(k)
-                            ? r * (path.MemoizedPdf(other.Strategy(k), k) / own)
-                            : 0.0f;
-                }
+            for (uint64_t differ = path.SlotsDifferingFrom(other); differ != 0 && r > 0;
+                 differ &= differ - 1) {
+                const int k = std::countr_zero(differ);
+                // Another strategy samples a Dirac lobe's direction with probability 0.
+                const float own = path.SlotPdf(k);
+                r = own > 0 && !path.SlotDelta(k)
+                        ? r * (path.MemoizedPdf(other.Strategy(k), k) / own)
+                        : 0.0f;
             }
             ratios[static_cast<size_t>(j)] = r;
         }
-        ratios[static_cast<size_t>(i)] = 1;
         const float weight =
             MisWeight(heuristic, std::span<const float>(ratios.data(), static_cast<size_t>(n)),
                       static_cast<size_t>(i));

@@ -19,6 +19,7 @@
 #include "sampler/sampler.h"
 
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <initializer_list>
 #include <memory>
@@ -36,6 +37,7 @@ enum class StrategyId : uint8_t {
                      // first hit
     EmitterDirect,   // a point on an emitter chosen by power, for the last vertex to connect to
 };
+inline constexpr int kStrategyCount = 4;
 
 // Storage that constructing its owner leaves untouched: a path's 64 slots, or an arena's
 // nodes, would otherwise be initialized on every Path(), Slice() and pixel sample.
@@ -158,6 +160,15 @@ public:
     float SlotPdf(int64_t i) const { return Sampled(i) ? NodeAt(static_cast<int>(i)).pdf : 0.0f; }
     bool SlotDelta(int64_t i) const { return Sampled(i) && NodeAt(static_cast<int>(i)).delta; }
     int64_t SlotCount() const { return slotCount_; }
+    // The slots (bit k for slot k) whose strategy differs from the other path's slot k.
+    uint64_t SlotsDifferingFrom(const Path& other) const {
+        uint64_t differ = 0;
+        for (int s = 0; s < kStrategyCount; ++s) {
+            differ |= strategySlots_[static_cast<size_t>(s)]
+                      ^ other.strategySlots_[static_cast<size_t>(s)];
+        }
+        return differ;
+    }
 
 private:
     struct Slot {
@@ -192,6 +203,9 @@ private:
     const PathContext* context_;
     int slotCount_ = 0, vertexCount_ = 0;
     bool failed_ = false;
+    // Per strategy, the slots reserved for it (bit k for slot k): comparing two paths'
+    // strategies is then a few word operations (Combinations does it for every pair).
+    std::array<uint64_t, kStrategyCount> strategySlots_{};
     std::array<Uninitialized<Slot>, kCapacity> slots_;
 };
 

@@ -49,6 +49,35 @@ Vec3f TriangleDpdu(Vec3f p0, Vec3f p1, Vec3f p2, Vec2f uv0, Vec2f uv1, Vec2f uv2
     return ((p0 - p2) * duv12.y - (p1 - p2) * duv02.y) / det;
 }
 
+// The shading frame of every triangle of a flat mesh, one whose shading normal is constant
+// over each triangle (no vertex normals, or the same normal at a triangle's three vertices,
+// as on rectangles and cubes): its normal, its first axis along dp/du. Empty for other meshes.
+std::vector<Frame> FlatFrames(const TriangleMesh& mesh) {
+    std::vector<Frame> frames;
+    frames.reserve(mesh.triangles.size());
+    const bool hasUvs = !mesh.uvs.empty();
+    for (const Triangle& tri : mesh.triangles) {
+        const Vec3f p0 = mesh.positions[tri.v0], p1 = mesh.positions[tri.v1],
+                    p2 = mesh.positions[tri.v2];
+        const Vec3f ng = Normalize(Cross(p1 - p0, p2 - p0));
+        Vec3f ns = ng;
+        if (!mesh.normals.empty()) {
+            const Vec3f n = mesh.normals[tri.v0];
+            if (!(n == mesh.normals[tri.v1] && n == mesh.normals[tri.v2])) {
+                return {};
+            }
+            if (LengthSquared(n) > 0) {
+                ns = Normalize(n);
+            }
+        }
+        const Vec2f uv0 = hasUvs ? mesh.uvs[tri.v0] : Vec2f{0, 0};
+        const Vec2f uv1 = hasUvs ? mesh.uvs[tri.v1] : Vec2f{1, 0};
+        const Vec2f uv2 = hasUvs ? mesh.uvs[tri.v2] : Vec2f{0, 1};
+        frames.push_back(FrameAlong(ns, TriangleDpdu(p0, p1, p2, uv0, uv1, uv2)));
+    }
+    return frames;
+}
+
 } // namespace
 
 SceneRaycaster::SceneRaycaster(const SceneDescription& scene) {
@@ -77,6 +106,7 @@ SceneRaycaster::SceneRaycaster(const SceneDescription& scene) {
             triangleCount_ += mesh.triangles.size();
             g.mesh = static_cast<int>(meshes_.size());
             shapeMesh_[i] = g.mesh;
+            flatFrames_.push_back(FlatFrames(mesh));
             meshes_.push_back(std::move(mesh));
         }
         if (id >= geometries_.size()) {
@@ -154,7 +184,18 @@ SurfaceHit SceneRaycaster::Record(const Geometry& g, uint32_t primitive, float b
     s.b1 = b1;
     s.b2 = b2;
     const float b0 = 1 - s.b1 - s.b2;
+    // Without texture coordinates the barycentrics parameterize the triangle, as in Mitsuba.
+    const bool hasUvs = !mesh.uvs.empty();
+    const Vec2f uv0 = hasUvs ? mesh.uvs[tri.v0] : Vec2f{0, 0};
+    const Vec2f uv1 = hasUvs ? mesh.uvs[tri.v1] : Vec2f{1, 0};
+    const Vec2f uv2 = hasUvs ? mesh.uvs[tri.v2] : Vec2f{0, 1};
+    s.uv = uv0 * b0 + uv1 * s.b1 + uv2 * s.b2;
+    const std::vector<Frame>& flat = flatFrames_[static_cast<size_t>(g.mesh)];
     s.ng = Normalize(Cross(s.p1 - s.p0, s.p2 - s.p0));
+    if (!flat.empty()) {
+        s.shading = flat[primitive];
+        return s;
+    }
     Vec3f ns = s.ng;
     if (!mesh.normals.empty()) {
         const Vec3f n =
@@ -163,12 +204,6 @@ SurfaceHit SceneRaycaster::Record(const Geometry& g, uint32_t primitive, float b
             ns = Normalize(n);
         }
     }
-    // Without texture coordinates the barycentrics parameterize the triangle, as in Mitsuba.
-    const bool hasUvs = !mesh.uvs.empty();
-    const Vec2f uv0 = hasUvs ? mesh.uvs[tri.v0] : Vec2f{0, 0};
-    const Vec2f uv1 = hasUvs ? mesh.uvs[tri.v1] : Vec2f{1, 0};
-    const Vec2f uv2 = hasUvs ? mesh.uvs[tri.v2] : Vec2f{0, 1};
-    s.uv = uv0 * b0 + uv1 * s.b1 + uv2 * s.b2;
     s.shading = FrameAlong(ns, TriangleDpdu(s.p0, s.p1, s.p2, uv0, uv1, uv2));
     return s;
 }

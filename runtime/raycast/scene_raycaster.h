@@ -75,6 +75,10 @@ private:
 
     EmbreeRaycaster raycaster_;
     std::vector<TriangleMesh> meshes_;
+    // Per flat mesh (no vertex normals, or equal ones at each triangle's corners), each
+    // triangle's shading frame, computed once (36 bytes a triangle): the hit record then skips
+    // interpolating and normalizing the normal and building the frame. Empty for other meshes.
+    std::vector<std::vector<Frame>> flatFrames_;
     std::vector<int> shapeMesh_;          // per shape: index into meshes_ or -1
     std::vector<uint32_t> shapeGeometry_; // per shape: its Embree geometry id
     std::vector<Geometry> geometries_;    // indexed by Embree geometry id
