@@ -140,6 +140,29 @@ bool Connectable(const Vertex& v) {
     return v.kind == Vertex::Kind::Surface && v.material >= 0;
 }
 
+// The MIS weight of candidate i from its ratios r_j = p_j / p_i (r_i = 1): the balance and
+// power heuristics are then 1 / Σ r_j and 1 / Σ r_j², one division, with no rescaling (an
+// overflowing ratio gives weight 0, its limit).
+float RatioWeight(MisHeuristic heuristic, std::span<const float> ratios, int i) {
+    float sum = 0;
+    switch (heuristic) {
+    case MisHeuristic::Balance:
+        for (float r : ratios) {
+            sum += r;
+        }
+        return 1 / sum;
+    case MisHeuristic::Power:
+        for (float r : ratios) {
+            sum += r * r;
+        }
+        return 1 / sum;
+    case MisHeuristic::Cutoff:
+    case MisHeuristic::Maximum:
+        break;
+    }
+    return MisWeight(heuristic, ratios, static_cast<size_t>(i));
+}
+
 } // namespace
 
 int32_t PathArena::Add() {
@@ -577,9 +600,8 @@ Combinations::Combinations(MisHeuristic heuristic, std::initializer_list<const P
             }
             ratios[static_cast<size_t>(j)] = r;
         }
-        const float weight =
-            MisWeight(heuristic, std::span<const float>(ratios.data(), static_cast<size_t>(n)),
-                      static_cast<size_t>(i));
+        const float weight = RatioWeight(
+            heuristic, std::span<const float>(ratios.data(), static_cast<size_t>(n)), i);
         items_[static_cast<size_t>(count_++)] = {&path, weight};
     }
 }

@@ -156,56 +156,76 @@ std::optional<Sphere> SceneRaycaster::SphereShape(int shape) const {
 
 SurfaceHit SceneRaycaster::Record(const Geometry& g, uint32_t primitive, float b1, float b2,
                                   Vec3f sphereNormal) const {
-    SurfaceHit s;
-    s.shape = g.shape;
-    s.material = g.material;
-    s.emitter = g.emitter;
-    s.primitive = primitive;
+    // Every member is given in one aggregate per kind: a default-constructed record would be
+    // cleared first, which costs as much as a quarter of this function.
     if (g.mesh < 0) {
-        s.kind = SurfaceHit::Kind::Sphere;
-        s.center = g.sphere.center;
-        s.radius = g.sphere.radius;
         const Vec3f n = sphereNormal;
-        s.ng = g.flipNormals ? -n : n;
-        // dp/du runs along the azimuth (Mitsuba's sphere parameterization, below).
-        s.shading = FrameAlong(s.ng, {-n.y, n.x, 0});
+        const Vec3f ng = g.flipNormals ? -n : n;
         // Mitsuba's sphere parameterization: u the azimuth / 2 pi, v the polar angle / pi.
         const float phi = std::atan2(n.y, n.x);
-        s.uv = {(phi < 0 ? phi + 2 * std::numbers::pi_v<float> : phi)
-                    / (2 * std::numbers::pi_v<float>),
-                std::acos(std::clamp(n.z, -1.0f, 1.0f)) / std::numbers::pi_v<float>};
-        return s;
+        const Vec2f uv{(phi < 0 ? phi + 2 * std::numbers::pi_v<float> : phi)
+                           / (2 * std::numbers::pi_v<float>),
+                       std::acos(std::clamp(n.z, -1.0f, 1.0f)) / std::numbers::pi_v<float>};
+        // dp/du runs along the azimuth.
+        return {SurfaceHit::Kind::Sphere,
+                0,
+                {},
+                {},
+                {},
+                g.sphere.center,
+                g.sphere.radius,
+                0,
+                0,
+                ng,
+                FrameAlong(ng, {-n.y, n.x, 0}),
+                uv,
+                g.shape,
+                g.material,
+                g.emitter,
+                primitive};
     }
     const TriangleMesh& mesh = meshes_[static_cast<size_t>(g.mesh)];
     const Triangle& tri = mesh.triangles[primitive];
-    s.p0 = mesh.positions[tri.v0];
-    s.p1 = mesh.positions[tri.v1];
-    s.p2 = mesh.positions[tri.v2];
-    s.b1 = b1;
-    s.b2 = b2;
-    const float b0 = 1 - s.b1 - s.b2;
+    const Vec3f p0 = mesh.positions[tri.v0], p1 = mesh.positions[tri.v1],
+                p2 = mesh.positions[tri.v2];
+    const float b0 = 1 - b1 - b2;
     // Without texture coordinates the barycentrics parameterize the triangle, as in Mitsuba.
     const bool hasUvs = !mesh.uvs.empty();
     const Vec2f uv0 = hasUvs ? mesh.uvs[tri.v0] : Vec2f{0, 0};
     const Vec2f uv1 = hasUvs ? mesh.uvs[tri.v1] : Vec2f{1, 0};
     const Vec2f uv2 = hasUvs ? mesh.uvs[tri.v2] : Vec2f{0, 1};
-    s.uv = uv0 * b0 + uv1 * s.b1 + uv2 * s.b2;
+    const Vec3f ng = Normalize(Cross(p1 - p0, p2 - p0));
+    const auto record = [&](const Frame& shading) {
+        return SurfaceHit{SurfaceHit::Kind::Triangle,
+                          0,
+                          p0,
+                          p1,
+                          p2,
+                          {},
+                          0,
+                          b1,
+                          b2,
+                          ng,
+                          shading,
+                          uv0 * b0 + uv1 * b1 + uv2 * b2,
+                          g.shape,
+                          g.material,
+                          g.emitter,
+                          primitive};
+    };
     const std::vector<Frame>& flat = flatFrames_[static_cast<size_t>(g.mesh)];
-    s.ng = Normalize(Cross(s.p1 - s.p0, s.p2 - s.p0));
     if (!flat.empty()) {
-        s.shading = flat[primitive];
-        return s;
+        return record(flat[primitive]);
     }
-    Vec3f ns = s.ng;
+    Vec3f ns = ng;
     if (!mesh.normals.empty()) {
         const Vec3f n =
-            mesh.normals[tri.v0] * b0 + mesh.normals[tri.v1] * s.b1 + mesh.normals[tri.v2] * s.b2;
+            mesh.normals[tri.v0] * b0 + mesh.normals[tri.v1] * b1 + mesh.normals[tri.v2] * b2;
         if (LengthSquared(n) > 0) {
             ns = Normalize(n);
         }
     }
-    s.shading = FrameAlong(ns, TriangleDpdu(s.p0, s.p1, s.p2, uv0, uv1, uv2));
-    return s;
+    return record(FrameAlong(ns, TriangleDpdu(p0, p1, p2, uv0, uv1, uv2)));
 }
 
 } // namespace aether::rt
