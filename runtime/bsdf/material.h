@@ -11,11 +11,41 @@
 #include "texture/texture.h"
 
 #include <array>
-#include <optional>
+#include <new>
 #include <span>
 #include <vector>
 
 namespace aether::rt {
+
+// Room for one Bsdf, built only when a lookup needs it (a textured material's). Unlike
+// std::optional<Bsdf>, which GCC clears whole (over 600 bytes) on construction, it costs
+// nothing when unused, and paths look up BSDFs several times per vertex.
+class BsdfScratch {
+public:
+    BsdfScratch() {}
+    BsdfScratch(const BsdfScratch&) = delete;
+    BsdfScratch& operator=(const BsdfScratch&) = delete;
+    ~BsdfScratch() {
+        if (built_) {
+            value_.~Bsdf();
+        }
+    }
+    const Bsdf& Build(Bsdf bsdf) {
+        if (built_) {
+            value_ = std::move(bsdf);
+        } else {
+            new (&value_) Bsdf(std::move(bsdf));
+            built_ = true;
+        }
+        return value_;
+    }
+
+private:
+    union {
+        Bsdf value_;
+    };
+    bool built_ = false;
+};
 
 class Material {
 public:
@@ -31,11 +61,11 @@ public:
     BsdfFlags Flags() const { return bsdf_.Flags(); }
     bool Textured() const { return count_ > 0; }
     // The Bsdf at uv without a copy when nothing is textured; else At(uv) in `scratch`.
-    const Bsdf& AtOrShared(Vec2f uv, std::optional<Bsdf>& scratch) const {
+    const Bsdf& AtOrShared(Vec2f uv, BsdfScratch& scratch) const {
         if (count_ == 0) {
             return bsdf_;
         }
-        return scratch.emplace(At(uv));
+        return scratch.Build(At(uv));
     }
 
 private:

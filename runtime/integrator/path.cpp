@@ -345,7 +345,7 @@ float Path::BounceDensity(int i, const Vertex& target, Vec3f* wiLocal) const {
     if (!(jacobian > 0)) {
         return 0;
     }
-    std::optional<Bsdf> scratch;
+    BsdfScratch scratch;
     const Bsdf& bsdf =
         context_->scene->materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
     const float pdf = BsdfDirectionPdf(bsdf, v.shading.ToLocal(Wo(i - 1)), *wiLocal);
@@ -361,7 +361,7 @@ bool Path::SampleBsdfBounce(int i, PathNode& node) {
     if (q < 1 && !(context_->sampler->Get1D() < q)) {
         return false;
     }
-    std::optional<Bsdf> scratch;
+    BsdfScratch scratch;
     const Bsdf& bsdf =
         context_->scene->materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
     const Vec3f wo = v.shading.ToLocal(Wo(i - 1));
@@ -453,7 +453,7 @@ bool Path::SampleEmitterDirect(int i, PathNode& node) {
     float jacobian = 0;
     const Vec3f w = Towards(v, next, &jacobian);
     node.wo = next.kind == Vertex::Kind::Environment ? -w : Normalize(v.p - next.p);
-    std::optional<Bsdf> scratch;
+    BsdfScratch scratch;
     const Bsdf& bsdf = scene.materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
     const Vec3f wo = v.shading.ToLocal(Wo(i - 1));
     const Vec3f wi = v.shading.ToLocal(w);
