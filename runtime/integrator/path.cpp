@@ -120,8 +120,15 @@ Vec3f Towards(const Vertex& a, const Vertex& b, float* jacobian) {
     return w;
 }
 
-// Radiance the vertex emits towards `to`.
-Rgb EmittedTowards(const RenderScene& scene, const Vertex& v, const Vertex& to) {
+// The unit direction from vertex b back towards the vertex a before it: -Towards(a, b), in
+// the same arithmetic (what sampling memoizes as a vertex's wo, so both agree bit for bit).
+Vec3f Backwards(const Vertex& a, const Vertex& b) {
+    float jacobian = 0;
+    return -Towards(a, b, &jacobian);
+}
+
+// Radiance the vertex emits in the unit direction wo.
+Rgb EmittedTowards(const RenderScene& scene, const Vertex& v, Vec3f wo) {
     if (v.kind == Vertex::Kind::Environment) {
         return EnvironmentLe(scene.emitters, v.p);
     }
@@ -133,7 +140,7 @@ Rgb EmittedTowards(const RenderScene& scene, const Vertex& v, const Vertex& to) 
         return point->Intensity();
     }
     const auto* area = std::get_if<AreaEmitter>(&e);
-    return area ? area->L(v.ng, Normalize(to.p - v.p)) : Rgb(0);
+    return area ? area->L(v.ng, wo) : Rgb(0);
 }
 
 bool Connectable(const Vertex& v) {
@@ -241,13 +248,12 @@ Rgb Path::Contribution() const {
     if (last.beta.IsBlack()) {
         return Rgb(0);
     }
-    return last.beta * EmittedTowards(*context_->scene, last.vertex, VertexAt(vertexCount_ - 2));
+    return last.beta * EmittedTowards(*context_->scene, last.vertex, Wo(vertexCount_ - 1));
 }
 
 Vec3f Path::Wo(int i) const {
     const PathNode& node = NodeAt(i);
-    return node.previous == SlotAt(i - 1).node ? node.wo
-                                               : Normalize(VertexAt(i - 1).p - node.vertex.p);
+    return node.previous == SlotAt(i - 1).node ? node.wo : Backwards(VertexAt(i - 1), node.vertex);
 }
 
 bool Path::SampleSlot(int i, PathNode& node) {
@@ -298,10 +304,10 @@ bool Path::SampleSensorDirection(int i, PathNode& node) {
         context_->scene->raycaster.Intersect({ray.o, ray.d, ray.tMin, ray.tMax});
     if (hit) {
         node.vertex = SurfaceVertex(*hit, ray.o + ray.d * hit->t);
-        node.wo = Normalize(VertexAt(0).p - node.vertex.p);
+        node.wo = Backwards(VertexAt(0), node.vertex);
     } else if (!context_->scene->emitterTable.Environments().empty()) {
         node.vertex = EnvironmentVertex(ray.d);
-        node.wo = -ray.d;
+        node.wo = Backwards(VertexAt(0), node.vertex);
     } else {
         return false;
     }
@@ -378,7 +384,7 @@ bool Path::SampleBsdfBounce(int i, PathNode& node) {
     if (!(jacobian > 0)) {
         return false;
     }
-    node.wo = next.kind == Vertex::Kind::Environment ? -w : Normalize(v.p - next.p);
+    node.wo = -w; // Backwards(v, next)
     node.delta = s->delta;
     // The memoized density is the one StrategyPdf gives at the vertex (the direction from the
     // vertices, not the sampled one the ray left the offset origin in), so that a candidate's
@@ -452,7 +458,7 @@ bool Path::SampleEmitterDirect(int i, PathNode& node) {
     }
     float jacobian = 0;
     const Vec3f w = Towards(v, next, &jacobian);
-    node.wo = next.kind == Vertex::Kind::Environment ? -w : Normalize(v.p - next.p);
+    node.wo = -w; // Backwards(v, next)
     BsdfScratch scratch;
     const Bsdf& bsdf = scene.materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
     const Vec3f wo = v.shading.ToLocal(Wo(i - 1));
@@ -468,7 +474,7 @@ bool Path::SampleEmitterDirect(int i, PathNode& node) {
         NodeAt(i - 1).beta * bsdf.Eval(wo, wi) * (std::abs(wi.z) * jacobian / node.pdf);
     // The segment was not found by a ray: its visibility is part of the integrand, tested only
     // where the rest of the contribution is not 0.
-    if (beta.IsBlack() || EmittedTowards(scene, next, v).IsBlack()) {
+    if (beta.IsBlack() || EmittedTowards(scene, next, node.wo).IsBlack()) {
         return true;
     }
     const bool visible =
