@@ -231,7 +231,9 @@ Rgb Radiance(Rays& rays, const rt::RenderScene& scene, int maxDepth, Vec2f pFilm
     Rgb beta(1);
     // depth: the segments from the camera to the current vertex p.
     for (int depth = 1; depth < segments && hit->material >= 0; ++depth) {
-        const rt::Bsdf bsdf = scene.materials[static_cast<size_t>(hit->material)].At(hit->uv);
+        rt::BsdfScratch scratch; // untextured materials are not copied
+        const rt::Bsdf& bsdf =
+            scene.materials[static_cast<size_t>(hit->material)].AtOrShared(hit->uv, scratch);
         const Vec3f wo = hit->shading.ToLocal(-ray.d);
         const float q = RouletteProbability(depth, beta);
         L += beta * SampleEmitter(rays, scene, p, *hit, bsdf, wo, q, sampler);

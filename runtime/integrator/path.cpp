@@ -172,7 +172,7 @@ float RatioWeight(MisHeuristic heuristic, std::span<const float> ratios, int i) 
 
 } // namespace
 
-int32_t PathArena::Add() {
+int32_t PathArena::AddBlock() {
     if (count_ >= kBlock * static_cast<int32_t>(1 + overflow_.size())) {
         overflow_.push_back(std::make_unique<Block>());
     }
@@ -184,15 +184,9 @@ void Path::CopyFrom(const Path& other) {
     vertexCount_ = other.vertexCount_;
     failed_ = other.failed_;
     strategySlots_ = other.strategySlots_;
-    std::copy_n(other.slots_.begin(), slotCount_, slots_.begin());
-}
-
-void Path::Append(StrategyId strategy, int64_t x, int64_t y) {
-    if (slotCount_ == kCapacity) {
-        return;
+    for (int k = 0; k < slotCount_; ++k) {
+        SlotAt(k) = other.SlotAt(k);
     }
-    strategySlots_[static_cast<size_t>(strategy)] |= uint64_t{1} << slotCount_;
-    SlotAt(slotCount_++) = {strategy, static_cast<int32_t>(x), static_cast<int32_t>(y), -1};
 }
 
 void Path::Sample() {
@@ -221,7 +215,9 @@ Path Path::Slice(int64_t i, int64_t j) const {
     Path p(*context_);
     const int begin = static_cast<int>(std::clamp<int64_t>(i, 0, slotCount_));
     const int end = static_cast<int>(std::clamp<int64_t>(j, begin, slotCount_));
-    std::copy(slots_.begin() + begin, slots_.begin() + end, p.slots_.begin());
+    for (int k = begin; k < end; ++k) {
+        p.SlotAt(k - begin) = SlotAt(k);
+    }
     p.slotCount_ = end - begin;
     const uint64_t kept = p.slotCount_ == 64 ? ~uint64_t{0} : (uint64_t{1} << p.slotCount_) - 1;
     for (size_t s = 0; s < strategySlots_.size(); ++s) {
@@ -577,39 +573,43 @@ std::string UnsupportedScene(const RenderScene& scene, std::span<const StrategyI
     return {};
 }
 
-Combinations::Combinations(MisHeuristic heuristic, std::initializer_list<const Path*> paths) {
-    const int n = std::min(static_cast<int>(paths.size()), kMaxCandidates);
-    const Path* const* candidates = paths.begin();
-    std::array<float, kMaxCandidates> ratios; // [0, n) set for each candidate below
-    for (int i = 0; i < n; ++i) {
-        const Path& path = *candidates[i];
-        if (!path.Complete()) {
+Combinations::Combinations(MisHeuristic heuristic, std::initializer_list<const Path*> paths)
+    : heuristic_(heuristic) {
+    candidateCount_ = std::min(static_cast<int>(paths.size()), kMaxCandidates);
+    std::copy_n(paths.begin(), candidateCount_, candidates_.begin());
+    for (int i = 0; i < candidateCount_; ++i) {
+        if (candidates_[static_cast<size_t>(i)]->Complete()) {
+            items_[static_cast<size_t>(count_++)] = {candidates_[static_cast<size_t>(i)], this, i};
+        }
+    }
+}
+
+float Combinations::Weight(int i) const {
+    const int n = candidateCount_;
+    const Path& path = *candidates_[static_cast<size_t>(i)];
+    std::array<float, kMaxCandidates> ratios; // [0, n) set below
+    // ratios[j]: candidate j's density of this path over this candidate's own, a product over
+    // the slots where their strategies differ (equal ones give equal factors).
+    for (int j = 0; j < n; ++j) {
+        const Path& other = *candidates_[static_cast<size_t>(j)];
+        if (j == i || other.SlotCount() != path.SlotCount()) {
+            ratios[static_cast<size_t>(j)] = j == i ? 1.0f : 0.0f;
             continue;
         }
-        // ratios[j]: candidate j's density of this path over this candidate's own, a product
-        // over the slots where their strategies differ (equal ones give equal factors).
-        for (int j = 0; j < n; ++j) {
-            const Path& other = *candidates[j];
-            if (j == i || other.SlotCount() != path.SlotCount()) {
-                ratios[static_cast<size_t>(j)] = j == i ? 1.0f : 0.0f;
-                continue;
-            }
-            float r = 1;
-            for (uint64_t differ = path.SlotsDifferingFrom(other); differ != 0 && r > 0;
-                 differ &= differ - 1) {
-                const int k = std::countr_zero(differ);
-                // Another strategy samples a Dirac lobe's direction with probability 0.
-                const float own = path.SlotPdf(k);
-                r = own > 0 && !path.SlotDelta(k)
-                        ? r * (path.MemoizedPdf(other.Strategy(k), k) / own)
-                        : 0.0f;
-            }
-            ratios[static_cast<size_t>(j)] = r;
+        float r = 1;
+        for (uint64_t differ = path.SlotsDifferingFrom(other); differ != 0 && r > 0;
+             differ &= differ - 1) {
+            const int k = std::countr_zero(differ);
+            // Another strategy samples a Dirac lobe's direction with probability 0.
+            const float own = path.SlotPdf(k);
+            r = own > 0 && !path.SlotDelta(k)
+                    ? r * (path.MemoizedPdf(other.Strategy(k), k) / own)
+                    : 0.0f;
         }
-        const float weight = RatioWeight(
-            heuristic, std::span<const float>(ratios.data(), static_cast<size_t>(n)), i);
-        items_[static_cast<size_t>(count_++)] = {&path, weight};
+        ratios[static_cast<size_t>(j)] = r;
     }
+    return RatioWeight(heuristic_, std::span<const float>(ratios.data(), static_cast<size_t>(n)),
+                       i);
 }
 
 } // namespace aether::rt

@@ -76,7 +76,7 @@ public:
     PathArena(const PathArena&) = delete;
     PathArena& operator=(const PathArena&) = delete;
 
-    int32_t Add();
+    int32_t Add() { return count_ < kBlock ? count_++ : AddBlock(); }
     // Gives back the last node added (a sampling that failed).
     void RemoveLast() { --count_; }
     PathNode& operator[](int32_t i) {
@@ -89,6 +89,7 @@ public:
 
 private:
     static constexpr int kBlock = 64;
+    int32_t AddBlock();
     using Block = std::array<Uninitialized<PathNode>, kBlock>;
     PathNode& Overflow(int32_t i) {
         return (*overflow_[static_cast<size_t>(i / kBlock - 1)])[static_cast<size_t>(i % kBlock)]
@@ -131,7 +132,13 @@ public:
     // the path there, and the failed slot is dropped).
     int64_t Size() const { return failed_ ? vertexCount_ : slotCount_; }
     // Reserves the next slot (nothing when the path is full).
-    void Append(StrategyId strategy, int64_t x = 0, int64_t y = 0);
+    void Append(StrategyId strategy, int64_t x = 0, int64_t y = 0) {
+        if (slotCount_ == kCapacity) {
+            return;
+        }
+        strategySlots_[static_cast<size_t>(strategy)] |= uint64_t{1} << slotCount_;
+        SlotAt(slotCount_++) = {strategy, static_cast<int32_t>(x), static_cast<int32_t>(y), -1};
+    }
     // Samples the reserved slots in order.
     void Sample();
 
@@ -213,10 +220,18 @@ private:
 // when they can.
 std::string UnsupportedScene(const RenderScene& scene, std::span<const StrategyId> strategies);
 
-// A candidate of combine<h>(...): one of the paths and its MIS weight.
+class Combinations;
+
+// A candidate of combine<h>(...): one of the paths, and its MIS weight, computed when asked for.
 struct Combination {
     const Path* path;
-    float weight;
+    const Combinations* of;
+    int index; // among the candidates
+
+    float Weight() const;
+    // Weight() * value without computing the weight where value is 0 (the weight is finite,
+    // so the product is the same): most candidates of a path tracer contribute nothing.
+    Rgb Weighted(const Rgb& value) const { return value.IsBlack() ? Rgb(0) : value * Weight(); }
 };
 
 // The candidates that were sampled completely, with weights of heuristic h over all of them:
@@ -230,9 +245,19 @@ public:
     const Combination* end() const { return items_.data() + count_; }
 
 private:
+    friend struct Combination;
     static constexpr int kMaxCandidates = 64;
+    float Weight(int i) const;
+
+    MisHeuristic heuristic_;
+    int candidateCount_ = 0;
+    std::array<const Path*, kMaxCandidates> candidates_;
     std::array<Combination, kMaxCandidates> items_;
     int count_ = 0;
 };
+
+inline float Combination::Weight() const {
+    return of->Weight(index);
+}
 
 } // namespace aether::rt

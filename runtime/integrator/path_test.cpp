@@ -542,8 +542,8 @@ TEST_CASE("both complete candidates are yielded with weights in 0 to 1", "[integ
         int yielded = 0;
         for (const Combination& c : Combinations(h, {&bsdf, &direct})) {
             CHECK(c.path == (yielded == 0 ? &bsdf : &direct));
-            CHECK(c.weight >= 0);
-            CHECK(c.weight <= 1);
+            CHECK(c.Weight() >= 0);
+            CHECK(c.Weight() <= 1);
             ++yielded;
         }
         CHECK(yielded == 2);
@@ -568,7 +568,7 @@ TEST_CASE("the two candidates' weights at the same point sum to one", "[integrat
             const float pOther = c.path->StrategyPdf(other, n);
             if (pOther > 0) {
                 ++both;
-                const float sum = c.weight + Heuristic(h, pOther, pOwn);
+                const float sum = c.Weight() + Heuristic(h, pOther, pOwn);
                 if (!(std::abs(sum - 1) <= 1e-4f)) {
                     INFO("box at x = " << x << ", " << (isBsdf ? "bounce" : "direct")
                                        << " candidate, slot " << n << ", own memo "
@@ -597,7 +597,7 @@ TEST_CASE("a candidate that failed is not yielded but still weighs the others",
             const float pOwn = direct.SlotPdf(n);
             const float pBsdf = direct.StrategyPdf(StrategyId::BsdfBounce, n);
             competing += pBsdf > 0 ? 1 : 0;
-            CHECK(c.weight == Approx(Heuristic(MisHeuristic::Power, pOwn, pBsdf)).epsilon(1e-4));
+            CHECK(c.Weight() == Approx(Heuristic(MisHeuristic::Power, pOwn, pBsdf)).epsilon(1e-4));
         }
         CHECK(yielded == 1);
     });
@@ -762,7 +762,7 @@ Rgb PathTrace(const PathContext& context, int x, int y, int segments) {
         const Path direct = Direct(cam, n);
         const Path bsdf = cam.Slice(0, n + 1);
         for (const Combination& c : Combinations(MisHeuristic::Power, {&bsdf, &direct})) {
-            L += c.weight * c.path->Contribution();
+            L += c.Weight() * c.path->Contribution();
         }
     }
     return L;

@@ -157,7 +157,7 @@ std::string Emitter::Expression(const Expr& e) {
     case ExprKind::Member: {
         const auto& m = *e.As<MemberExpr>();
         if (m.member.name == "weight") {
-            return Expression(*m.base) + ".weight";
+            return Expression(*m.base) + ".Weight()";
         }
         if (m.member.name == "path") {
             return "(*" + Expression(*m.base) + ".path)";
@@ -202,10 +202,25 @@ std::optional<std::string> Emitter::Contribution(const Expr& numerator, const Ex
     if (!product || product->op != BinaryOp::Mul) {
         return std::nullopt;
     }
+    // A candidate's weight times its contribution: the weight is computed only where the
+    // contribution is not 0.
+    const auto weighted = [&](const Expr& factor) -> std::optional<std::string> {
+        const auto* m = factor.As<MemberExpr>();
+        if (!m || m->member.name != "weight") {
+            return std::nullopt;
+        }
+        return Expression(*m->base) + ".Weighted((" + path + ").Contribution())";
+    };
     if (IntegrandOf(*product->rhs) == path) {
+        if (std::optional<std::string> w = weighted(*product->lhs)) {
+            return w;
+        }
         return "(" + Expression(*product->lhs) + " * (" + path + ").Contribution())";
     }
     if (IntegrandOf(*product->lhs) == path) {
+        if (std::optional<std::string> w = weighted(*product->rhs)) {
+            return w;
+        }
         return "((" + path + ").Contribution() * " + Expression(*product->rhs) + ")";
     }
     return std::nullopt;
