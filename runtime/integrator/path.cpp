@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <optional>
 
@@ -172,11 +173,13 @@ float RatioWeight(MisHeuristic heuristic, std::span<const float> ratios, int i) 
 
 } // namespace
 
-int32_t PathArena::AddBlock() {
+PathNode* PathArena::AddBlock() {
     if (count_ >= kBlock * static_cast<int32_t>(1 + overflow_.size())) {
         overflow_.push_back(std::make_unique<Block>());
     }
-    return count_++;
+    const int32_t i = count_++;
+    return &(*overflow_[static_cast<size_t>(i / kBlock - 1)])[static_cast<size_t>(i % kBlock)]
+                .value;
 }
 
 void Path::CopyFrom(const Path& other) {
@@ -184,27 +187,25 @@ void Path::CopyFrom(const Path& other) {
     vertexCount_ = other.vertexCount_;
     failed_ = other.failed_;
     strategySlots_ = other.strategySlots_;
-    for (int k = 0; k < slotCount_; ++k) {
-        SlotAt(k) = other.SlotAt(k);
-    }
+    std::memcpy(static_cast<void*>(slots_.data()), other.slots_.data(),
+                static_cast<size_t>(slotCount_) * sizeof(slots_[0]));
 }
 
 void Path::Sample() {
     PathArena& arena = *context_->arena;
     while (!failed_ && vertexCount_ < slotCount_) {
         const int i = vertexCount_;
-        const int32_t index = arena.Add();
-        PathNode& node = arena[index];
+        PathNode& node = *arena.Add();
         node.strategy = SlotAt(i).strategy;
         node.delta = false;
         node.hasAlternative = false;
-        node.previous = i > 0 ? SlotAt(i - 1).node : -1;
+        node.previous = i > 0 ? SlotAt(i - 1).node : nullptr;
         // Linked before sampling: densities evaluated on the way read the vertex through it.
-        SlotAt(i).node = index;
+        SlotAt(i).node = &node;
         if (SampleSlot(i, node)) {
             ++vertexCount_;
         } else {
-            SlotAt(i).node = -1;
+            SlotAt(i).node = nullptr;
             arena.RemoveLast();
             failed_ = true;
         }
@@ -215,9 +216,8 @@ Path Path::Slice(int64_t i, int64_t j) const {
     Path p(*context_);
     const int begin = static_cast<int>(std::clamp<int64_t>(i, 0, slotCount_));
     const int end = static_cast<int>(std::clamp<int64_t>(j, begin, slotCount_));
-    for (int k = begin; k < end; ++k) {
-        p.SlotAt(k - begin) = SlotAt(k);
-    }
+    std::memcpy(static_cast<void*>(p.slots_.data()), slots_.data() + begin,
+                static_cast<size_t>(end - begin) * sizeof(slots_[0]));
     p.slotCount_ = end - begin;
     const uint64_t kept = p.slotCount_ == 64 ? ~uint64_t{0} : (uint64_t{1} << p.slotCount_) - 1;
     for (size_t s = 0; s < strategySlots_.size(); ++s) {
@@ -241,7 +241,9 @@ Rgb Path::Contribution() const {
         return Rgb(0);
     }
     const PathNode& last = NodeAt(vertexCount_ - 1);
-    if (last.beta.IsBlack()) {
+    // Most vertices a BSDF bounce finds emit nothing: decided before the direction is read.
+    const bool emits = last.vertex.kind == Vertex::Kind::Environment || last.vertex.emitter >= 0;
+    if (!emits || last.beta.IsBlack()) {
         return Rgb(0);
     }
     return last.beta * EmittedTowards(*context_->scene, last.vertex, Wo(vertexCount_ - 1));
@@ -438,7 +440,8 @@ bool Path::SampleEmitterDirect(int i, PathNode& node) {
         const float b1 = 1 - s, b2 = u.y * s;
         const SurfaceHit hit = scene.raycaster.TriangleSurface(e.shape, e.primitive, b1, b2);
         next = SurfaceVertex(hit, hit.p0 * (1 - b1 - b2) + hit.p1 * b1 + hit.p2 * b2);
-        pdf = scene.emitterTable.AreaDensity(e.shape, e.primitive);
+        // AreaDensity(shape, primitive), which DensityAt evaluates, from what is at hand.
+        pdf = e.area > 0 ? pmf / e.area : 0.0f;
         evaluated = true;
     }
     if (!(pdf > 0)) {
@@ -602,9 +605,8 @@ float Combinations::Weight(int i) const {
             const int k = std::countr_zero(differ);
             // Another strategy samples a Dirac lobe's direction with probability 0.
             const float own = path.SlotPdf(k);
-            r = own > 0 && !path.SlotDelta(k)
-                    ? r * (path.MemoizedPdf(other.Strategy(k), k) / own)
-                    : 0.0f;
+            r = own > 0 && !path.SlotDelta(k) ? r * (path.MemoizedPdf(other.Strategy(k), k) / own)
+                                              : 0.0f;
         }
         ratios[static_cast<size_t>(j)] = r;
     }

@@ -64,38 +64,31 @@ struct PathNode {
     bool hasAlternative;
     StrategyId alternative;
     float alternativePdf;
-    Rgb beta;         // throughput up to and including this vertex
-    int32_t previous; // the node before it when it was sampled (-1 for the first)
+    Rgb beta;                 // throughput up to and including this vertex
+    const PathNode* previous; // the node before it when it was sampled (null for the first)
 };
 
 // The nodes of one pixel sample's paths: a fixed inline block, then heap blocks when a sample
-// needs more (the addresses of nodes never move, so paths hold plain indices).
+// needs more. Nodes never move, so paths point at them.
 class PathArena {
 public:
     PathArena() = default;
     PathArena(const PathArena&) = delete;
     PathArena& operator=(const PathArena&) = delete;
 
-    int32_t Add() { return count_ < kBlock ? count_++ : AddBlock(); }
+    PathNode* Add() {
+        return count_ < kBlock ? &first_[static_cast<size_t>(count_++)].value : AddBlock();
+    }
     // Gives back the last node added (a sampling that failed).
     void RemoveLast() { --count_; }
-    PathNode& operator[](int32_t i) {
-        return i < kBlock ? first_[static_cast<size_t>(i)].value : Overflow(i);
-    }
-    const PathNode& operator[](int32_t i) const { return const_cast<PathArena&>(*this)[i]; }
     int32_t Size() const { return count_; }
     // Forgets every node (a new pixel sample), keeping the blocks for reuse.
     void Clear() { count_ = 0; }
 
 private:
     static constexpr int kBlock = 64;
-    int32_t AddBlock();
+    PathNode* AddBlock();
     using Block = std::array<Uninitialized<PathNode>, kBlock>;
-    PathNode& Overflow(int32_t i) {
-        return (*overflow_[static_cast<size_t>(i / kBlock - 1)])[static_cast<size_t>(i % kBlock)]
-            .value;
-    }
-
     Block first_;
     std::vector<std::unique_ptr<Block>> overflow_;
     int32_t count_ = 0;
@@ -137,7 +130,8 @@ public:
             return;
         }
         strategySlots_[static_cast<size_t>(strategy)] |= uint64_t{1} << slotCount_;
-        SlotAt(slotCount_++) = {strategy, static_cast<int32_t>(x), static_cast<int32_t>(y), -1};
+        SlotAt(slotCount_++) = {strategy, static_cast<int32_t>(x), static_cast<int32_t>(y),
+                                nullptr};
     }
     // Samples the reserved slots in order.
     void Sample();
@@ -181,14 +175,14 @@ private:
     struct Slot {
         StrategyId strategy;
         int32_t x, y;
-        int32_t node; // its vertex in the arena once sampled
+        const PathNode* node; // its vertex once sampled
     };
 
     void CopyFrom(const Path& other);
     bool Sampled(int64_t i) const { return i >= 0 && i < vertexCount_; }
     Slot& SlotAt(int i) { return slots_[static_cast<size_t>(i)].value; }
     const Slot& SlotAt(int i) const { return slots_[static_cast<size_t>(i)].value; }
-    const PathNode& NodeAt(int i) const { return (*context_->arena)[SlotAt(i).node]; }
+    const PathNode& NodeAt(int i) const { return *SlotAt(i).node; }
     const Vertex& VertexAt(int i) const { return NodeAt(i).vertex; }
     // The unit direction from vertex i towards vertex i - 1.
     Vec3f Wo(int i) const;

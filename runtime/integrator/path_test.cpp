@@ -349,6 +349,27 @@ TEST_CASE("completing a slice leaves the path it came from unchanged", "[integra
     });
 }
 
+// One pixel sample may create more vertices than the arena's inline block holds (64): the
+// later ones go to heap blocks, and the earlier ones stay where they are.
+TEST_CASE("a pixel sample with more vertices than the arena's first block", "[integrator][path]") {
+    Setup s(Box("0.7"));
+    s.Start(7);
+    const Path cam = s.Camera(3);
+    REQUIRE(cam.Size() >= 3);
+    const Vec3f first = cam[2].p;
+    std::vector<Path> directs;
+    for (int k = 0; k < 300; ++k) {
+        directs.push_back(Direct(cam, 3));
+    }
+    CHECK(s.arena->Size() > 300);
+    CHECK(cam[2].p == first);
+    for (const Path& direct : directs) {
+        REQUIRE(direct.Complete());
+        CHECK(direct[2].p == first);
+        CHECK(direct.SlotPdf(3) == direct.StrategyPdf(StrategyId::EmitterDirect, 3));
+    }
+}
+
 // A vertex on the sphere light itself lies on the boundary between the cone (outside) and
 // area sampling (inside); whichever it takes, the sampled point should be another point of
 // the sphere, with the density StrategyPdf gives it.
