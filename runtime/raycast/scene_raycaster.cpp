@@ -49,11 +49,14 @@ Vec3f TriangleDpdu(Vec3f p0, Vec3f p1, Vec3f p2, Vec2f uv0, Vec2f uv1, Vec2f uv2
     return ((p0 - p2) * duv12.y - (p1 - p2) * duv02.y) / det;
 }
 
+} // namespace
+
 // The shading frame of every triangle of a flat mesh, one whose shading normal is constant
 // over each triangle (no vertex normals, or the same normal at a triangle's three vertices,
-// as on rectangles and cubes): its normal, its first axis along dp/du. Empty for other meshes.
-std::vector<Frame> FlatFrames(const TriangleMesh& mesh) {
-    std::vector<Frame> frames;
+// as on rectangles and cubes): its normal (and the geometric normal), its first axis along dp/du.
+// Empty for other meshes.
+std::vector<SceneRaycaster::FlatTriangle> SceneRaycaster::FlatFrames(const TriangleMesh& mesh) {
+    std::vector<FlatTriangle> frames;
     frames.reserve(mesh.triangles.size());
     const bool hasUvs = !mesh.uvs.empty();
     for (const Triangle& tri : mesh.triangles) {
@@ -73,12 +76,10 @@ std::vector<Frame> FlatFrames(const TriangleMesh& mesh) {
         const Vec2f uv0 = hasUvs ? mesh.uvs[tri.v0] : Vec2f{0, 0};
         const Vec2f uv1 = hasUvs ? mesh.uvs[tri.v1] : Vec2f{1, 0};
         const Vec2f uv2 = hasUvs ? mesh.uvs[tri.v2] : Vec2f{0, 1};
-        frames.push_back(FrameAlong(ns, TriangleDpdu(p0, p1, p2, uv0, uv1, uv2)));
+        frames.push_back({FrameAlong(ns, TriangleDpdu(p0, p1, p2, uv0, uv1, uv2)), ng});
     }
     return frames;
 }
-
-} // namespace
 
 SceneRaycaster::SceneRaycaster(const SceneDescription& scene) {
     shapeMesh_.assign(scene.shapes.size(), -1);
@@ -194,8 +195,7 @@ SurfaceHit SceneRaycaster::Record(const Geometry& g, uint32_t primitive, float b
     const Vec2f uv0 = hasUvs ? mesh.uvs[tri.v0] : Vec2f{0, 0};
     const Vec2f uv1 = hasUvs ? mesh.uvs[tri.v1] : Vec2f{1, 0};
     const Vec2f uv2 = hasUvs ? mesh.uvs[tri.v2] : Vec2f{0, 1};
-    const Vec3f ng = Normalize(Cross(p1 - p0, p2 - p0));
-    const auto record = [&](const Frame& shading) {
+    const auto record = [&](const Frame& shading, Vec3f ng) {
         return SurfaceHit{SurfaceHit::Kind::Triangle,
                           0,
                           p0,
@@ -213,10 +213,11 @@ SurfaceHit SceneRaycaster::Record(const Geometry& g, uint32_t primitive, float b
                           g.emitter,
                           primitive};
     };
-    const std::vector<Frame>& flat = flatFrames_[static_cast<size_t>(g.mesh)];
+    const std::vector<FlatTriangle>& flat = flatFrames_[static_cast<size_t>(g.mesh)];
     if (!flat.empty()) {
-        return record(flat[primitive]);
+        return record(flat[primitive].shading, flat[primitive].ng);
     }
+    const Vec3f ng = Normalize(Cross(p1 - p0, p2 - p0));
     Vec3f ns = ng;
     if (!mesh.normals.empty()) {
         const Vec3f n =
@@ -225,7 +226,7 @@ SurfaceHit SceneRaycaster::Record(const Geometry& g, uint32_t primitive, float b
             ns = Normalize(n);
         }
     }
-    return record(FrameAlong(ns, TriangleDpdu(p0, p1, p2, uv0, uv1, uv2)));
+    return record(FrameAlong(ns, TriangleDpdu(p0, p1, p2, uv0, uv1, uv2)), ng);
 }
 
 } // namespace aether::rt

@@ -76,9 +76,14 @@ private:
     EmbreeRaycaster raycaster_;
     std::vector<TriangleMesh> meshes_;
     // Per flat mesh (no vertex normals, or equal ones at each triangle's corners), each
-    // triangle's shading frame, computed once (36 bytes a triangle): the hit record then skips
-    // interpolating and normalizing the normal and building the frame. Empty for other meshes.
-    std::vector<std::vector<Frame>> flatFrames_;
+    // triangle's shading frame and unit geometric normal, computed once (48 bytes a triangle):
+    // the hit record then normalizes nothing. Empty for other meshes.
+    struct FlatTriangle {
+        Frame shading;
+        Vec3f ng;
+    };
+    static std::vector<FlatTriangle> FlatFrames(const TriangleMesh& mesh);
+    std::vector<std::vector<FlatTriangle>> flatFrames_;
     std::vector<int> shapeMesh_;          // per shape: index into meshes_ or -1
     std::vector<uint32_t> shapeGeometry_; // per shape: its Embree geometry id
     std::vector<Geometry> geometries_;    // indexed by Embree geometry id
