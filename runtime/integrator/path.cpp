@@ -77,8 +77,8 @@ float SphereConePdf(const Sphere& sphere, Vec3f p, Vec3f x, Vec3f n) {
     return cosLight / (2 * kPi * (1 - cosMax) * d2);
 }
 
-Vertex SurfaceVertex(const SurfaceHit& hit, Vec3f p) {
-    Vertex v;
+// Fills v in place (vertices live in the arena; building one and copying it costs as much).
+void SetSurfaceVertex(Vertex& v, const SurfaceHit& hit, Vec3f p) {
     v.kind = Vertex::Kind::Surface;
     v.p = p;
     v.ng = hit.ng;
@@ -88,7 +88,6 @@ Vertex SurfaceVertex(const SurfaceHit& hit, Vec3f p) {
     v.emitter = hit.emitter;
     v.shape = hit.shape;
     v.primitive = hit.primitive;
-    return v;
 }
 
 Vertex EnvironmentVertex(Vec3f w) {
@@ -301,7 +300,7 @@ bool Path::SampleSensorDirection(int i, PathNode& node) {
     const std::optional<SurfaceHit> hit =
         context_->scene->raycaster.Intersect({ray.o, ray.d, ray.tMin, ray.tMax});
     if (hit) {
-        node.vertex = SurfaceVertex(*hit, ray.o + ray.d * hit->t);
+        SetSurfaceVertex(node.vertex, *hit, ray.o + ray.d * hit->t);
         node.wo = Backwards(VertexAt(0), node.vertex);
     } else if (!context_->scene->emitterTable.Environments().empty()) {
         node.vertex = EnvironmentVertex(ray.d);
@@ -323,7 +322,7 @@ bool Path::Trace(int from, Vec3f w, Vertex* v) const {
             hit->kind == SurfaceHit::Kind::Triangle
                 ? hit->p0 * (1 - hit->b1 - hit->b2) + hit->p1 * hit->b1 + hit->p2 * hit->b2
                 : ray.o + ray.d * hit->t;
-        *v = SurfaceVertex(*hit, p);
+        SetSurfaceVertex(*v, *hit, p);
         return true;
     }
     if (!context_->scene->emitterTable.Environments().empty()) {
@@ -431,15 +430,15 @@ bool Path::SampleEmitterDirect(int i, PathNode& node) {
         const Vec3f from = VertexAt(i - 1).p;
         const std::optional<SpherePoint> cone = SampleSphereCone(sphere, from, u);
         const Vec3f n = cone ? cone->n : SampleUniformSphere(u);
-        next = SurfaceVertex(scene.raycaster.SphereSurface(e.shape, n),
-                             sphere.center + n * sphere.radius);
+        SetSurfaceVertex(next, scene.raycaster.SphereSurface(e.shape, n),
+                         sphere.center + n * sphere.radius);
         pdf = pmf * (cone ? cone->pdf : 1 / e.area);
     } else {
         // Uniform in area: the square root folds the unit square onto the triangle.
         const float s = std::sqrt(u.x);
         const float b1 = 1 - s, b2 = u.y * s;
         const SurfaceHit hit = scene.raycaster.TriangleSurface(e.shape, e.primitive, b1, b2);
-        next = SurfaceVertex(hit, hit.p0 * (1 - b1 - b2) + hit.p1 * b1 + hit.p2 * b2);
+        SetSurfaceVertex(next, hit, hit.p0 * (1 - b1 - b2) + hit.p1 * b1 + hit.p2 * b2);
         // AreaDensity(shape, primitive), which DensityAt evaluates, from what is at hand.
         pdf = e.area > 0 ? pmf / e.area : 0.0f;
         evaluated = true;
