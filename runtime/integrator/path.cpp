@@ -104,7 +104,7 @@ Vertex EnvironmentVertex(Vec3f w) {
 
 // The direction from vertex a to vertex b and, for a surface b, the Jacobian |cos θb| / d² from
 // solid angle at a to area at b (1 for an environment b, whose measure is solid angle).
-Vec3f Towards(const Vertex& a, const Vertex& b, float* jacobian) {
+inline Vec3f Towards(const Vertex& a, const Vertex& b, float* jacobian) {
     if (b.kind == Vertex::Kind::Environment) {
         *jacobian = 1;
         return b.p;
@@ -248,7 +248,7 @@ Rgb Path::Contribution() const {
     return last.beta * EmittedTowards(*context_->scene, last.vertex, Wo(vertexCount_ - 1));
 }
 
-Vec3f Path::Wo(int i) const {
+inline Vec3f Path::Wo(int i) const {
     const PathNode& node = NodeAt(i);
     return node.previous == SlotAt(i - 1).node ? node.wo : Backwards(VertexAt(i - 1), node.vertex);
 }
@@ -332,7 +332,7 @@ bool Path::Trace(int from, Vec3f w, Vertex* v) const {
     return false;
 }
 
-float Path::RouletteProbability(int i) const {
+inline float Path::RouletteProbability(int i) const {
     if (i - 1 < context_->rouletteDepth) {
         return 1;
     }
