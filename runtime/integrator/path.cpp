@@ -186,11 +186,12 @@ void Path::CopyFrom(const Path& other) {
     vertexCount_ = other.vertexCount_;
     failed_ = other.failed_;
     strategySlots_ = other.strategySlots_;
-    std::memcpy(static_cast<void*>(slots_.data()), other.slots_.data(),
+    std::memcpy(static_cast<void*>(slots_.data()), other.read_,
                 static_cast<size_t>(slotCount_) * sizeof(slots_[0]));
 }
 
 void Path::Sample() {
+    Own();
     PathArena& arena = *context_->arena;
     while (!failed_ && vertexCount_ < slotCount_) {
         const int i = vertexCount_;
@@ -215,7 +216,7 @@ Path Path::Slice(int64_t i, int64_t j) const {
     Path p(*context_);
     const int begin = static_cast<int>(std::clamp<int64_t>(i, 0, slotCount_));
     const int end = static_cast<int>(std::clamp<int64_t>(j, begin, slotCount_));
-    std::memcpy(static_cast<void*>(p.slots_.data()), slots_.data() + begin,
+    std::memcpy(static_cast<void*>(p.slots_.data()), read_ + begin,
                 static_cast<size_t>(end - begin) * sizeof(slots_[0]));
     p.slotCount_ = end - begin;
     const uint64_t kept = p.slotCount_ == 64 ? ~uint64_t{0} : (uint64_t{1} << p.slotCount_) - 1;
@@ -224,6 +225,22 @@ Path Path::Slice(int64_t i, int64_t j) const {
     }
     p.vertexCount_ = std::max(0, std::min(end, vertexCount_) - begin);
     p.failed_ = failed_ && end > vertexCount_;
+    return p;
+}
+
+Path Path::SliceView(int64_t i, int64_t j) const {
+    const int begin = static_cast<int>(std::clamp<int64_t>(i, 0, slotCount_));
+    const int end = static_cast<int>(std::clamp<int64_t>(j, begin, slotCount_));
+    if (end > vertexCount_) {
+        return Slice(i, j);
+    }
+    Path p(*context_);
+    p.read_ = read_ + begin;
+    p.slotCount_ = p.vertexCount_ = end - begin;
+    const uint64_t kept = p.slotCount_ == 64 ? ~uint64_t{0} : (uint64_t{1} << p.slotCount_) - 1;
+    for (size_t s = 0; s < strategySlots_.size(); ++s) {
+        p.strategySlots_[s] = (strategySlots_[s] >> begin) & kept;
+    }
     return p;
 }
 

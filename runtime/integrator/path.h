@@ -109,13 +109,14 @@ class Path {
 public:
     static constexpr int kCapacity = 64;
 
-    explicit Path(const PathContext& context) : context_(&context) {}
-    // Copies only the slots in use.
-    Path(const Path& other) : context_(other.context_) { CopyFrom(other); }
+    explicit Path(const PathContext& context) : context_(&context), read_(slots_.data()) {}
+    // Copies only the slots in use; a copy of a view (SliceView) is an ordinary path.
+    Path(const Path& other) : context_(other.context_), read_(slots_.data()) { CopyFrom(other); }
     Path& operator=(const Path& other) {
         if (this != &other) {
             context_ = other.context_;
             CopyFrom(other);
+            read_ = slots_.data();
         }
         return *this;
     }
@@ -126,6 +127,7 @@ public:
     int64_t Size() const { return failed_ ? vertexCount_ : slotCount_; }
     // Reserves the next slot (nothing when the path is full).
     void Append(StrategyId strategy, int64_t x = 0, int64_t y = 0) {
+        Own();
         if (slotCount_ == kCapacity) {
             return;
         }
@@ -141,6 +143,12 @@ public:
     // Slots [i, j) (clamped to the path), sharing their vertices with this path; memos stay
     // valid for prefixes (i = 0).
     Path Slice(int64_t i, int64_t j) const;
+    // The same slots as a view that reads this path's slots instead of copying them, valid only
+    // while this path is neither assigned nor destroyed: the integrator back end uses it for
+    // combine's candidates where it can tell. Appending to or sampling a view first gives it
+    // its own slots. A Slice where [i, j) reaches slots not sampled yet, which sampling this
+    // path would change.
+    Path SliceView(int64_t i, int64_t j) const;
     // Whether every reserved slot holds a vertex.
     bool Complete() const { return vertexCount_ == slotCount_ && slotCount_ > 0; }
 
@@ -179,9 +187,17 @@ private:
     };
 
     void CopyFrom(const Path& other);
+    // Gives a view its own copy of its slots before they are changed.
+    void Own() {
+        if (read_ != slots_.data()) {
+            CopyFrom(*this);
+            read_ = slots_.data();
+        }
+    }
     bool Sampled(int64_t i) const { return i >= 0 && i < vertexCount_; }
+    // Writes go to the path's own slots (after Own()), reads through read_.
     Slot& SlotAt(int i) { return slots_[static_cast<size_t>(i)].value; }
-    const Slot& SlotAt(int i) const { return slots_[static_cast<size_t>(i)].value; }
+    const Slot& SlotAt(int i) const { return read_[i].value; }
     const PathNode& NodeAt(int i) const { return *SlotAt(i).node; }
     const Vertex& VertexAt(int i) const { return NodeAt(i).vertex; }
     // The unit direction from vertex i towards vertex i - 1.
@@ -208,6 +224,8 @@ private:
     // strategies is then a few word operations (Combinations does it for every pair).
     std::array<uint64_t, kStrategyCount> strategySlots_{};
     std::array<Uninitialized<Slot>, kCapacity> slots_;
+    // The slots read: slots_, or for a view another path's.
+    const Uninitialized<Slot>* read_;
 };
 
 // Why the strategies cannot render the scene (a material without a sampling strategy), empty

@@ -370,6 +370,50 @@ TEST_CASE("a pixel sample with more vertices than the arena's first block", "[in
     }
 }
 
+// A view reads the slots of the path it views; appending to it or sampling it gives it its
+// own, and leaves that path alone. Over slots not sampled yet it is an ordinary slice.
+TEST_CASE("a slice view reads like a slice and copies on change", "[integrator][path]") {
+    Setup s(Box("0.7"));
+    s.ForEach(200, 4, [&](const Path& cam) {
+        for (int64_t i = 0; i <= cam.Size(); ++i) {
+            for (int64_t j = i; j <= cam.Size(); ++j) {
+                const Path slice = cam.Slice(i, j);
+                const Path& view = cam.SliceView(i, j);
+                REQUIRE(view.SlotCount() == slice.SlotCount());
+                CHECK(view.Complete() == slice.Complete());
+                CHECK(view.SlotsDifferingFrom(slice) == 0);
+                for (int64_t k = 0; k < view.Size(); ++k) {
+                    CHECK(view[k].p == slice[k].p);
+                    CHECK(view.SlotPdf(k) == slice.SlotPdf(k));
+                }
+                if (i == 0 && j >= 2) {
+                    CHECK(view.Contribution() == slice.Contribution());
+                }
+            }
+        }
+        if (cam.Size() < 3) {
+            return;
+        }
+        Path view = cam.SliceView(0, 3);
+        const Vec3f third = cam[2].p;
+        view.Append(StrategyId::EmitterDirect);
+        view.Sample();
+        CHECK(cam.SlotCount() >= 3);
+        CHECK(cam.Strategy(2) == StrategyId::BsdfBounce);
+        CHECK(cam[2].p == third);
+        CHECK(view[2].p == third);
+        CHECK(view.Strategy(3) == StrategyId::EmitterDirect);
+    });
+    // A path whose last slots failed: a view reaching them is a slice, incomplete like it.
+    s.ForEach(200, 8, [&](const Path& cam) {
+        if (cam.Size() < cam.SlotCount()) {
+            const Path& view = cam.SliceView(0, cam.SlotCount());
+            CHECK(!view.Complete());
+            CHECK(view.Size() == cam.Size());
+        }
+    });
+}
+
 // A vertex on the sphere light itself lies on the boundary between the cone (outside) and
 // area sampling (inside); whichever it takes, the sampled point should be another point of
 // the sphere, with the density StrategyPdf gives it.

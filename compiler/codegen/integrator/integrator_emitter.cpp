@@ -3,6 +3,8 @@
 #include "codegen/integrator/cpp_names.h"
 #include "codegen/integrator/runtime_strategies.h"
 
+#include <algorithm>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -63,6 +65,8 @@ private:
     std::string IfExpression(const IfExpr& e);
     std::optional<std::string> IntegrandOf(const Expr& e);
     std::optional<std::string> Contribution(const Expr& numerator, const Expr& denominator);
+    std::optional<std::string> SliceView(const Expr& e, const frontend::Block& body);
+    std::string PathOperand(const Expr& e);
     std::string Block(const frontend::Block& block, int indent);
 
     // ------------------------------------------------------------------ statements
@@ -182,7 +186,17 @@ std::optional<std::string> Emitter::IntegrandOf(const Expr& e) {
     if (!callee || callee->name != "integrand" || call->arguments.size() != 1) {
         return std::nullopt;
     }
-    return Expression(*call->arguments[0].value);
+    return PathOperand(*call->arguments[0].value);
+}
+
+// A path read within one expression: a slice of a local path there is a view, since nothing
+// in an expression assigns to the local.
+std::string Emitter::PathOperand(const Expr& e) {
+    static const frontend::Block kNothing;
+    if (const std::optional<std::string> view = SliceView(e, kNothing)) {
+        return *view;
+    }
+    return Expression(e);
 }
 
 // integrand(P) / P.pdf(), also as a factor of a product (w * integrand(P) / P.pdf()): the
@@ -194,7 +208,7 @@ std::optional<std::string> Emitter::Contribution(const Expr& numerator, const Ex
     if (!member || member->member.name != "pdf" || !pdf->arguments.empty()) {
         return std::nullopt;
     }
-    const std::string path = Expression(*member->base);
+    const std::string path = PathOperand(*member->base);
     if (IntegrandOf(numerator) == path) {
         return "(" + path + ").Contribution()";
     }
@@ -413,6 +427,95 @@ void Emitter::Statement(const Stmt& s, int indent, std::ostringstream& out) {
     }
 }
 
+namespace {
+
+// Whether a statement of `block` (nested ones included) assigns to `name` or declares another
+// variable of that name (which later assignments would then mean).
+bool AssignsTo(const frontend::Block& block, const std::string& name);
+
+bool AssignsTo(const Stmt& s, const std::string& name) {
+    switch (s.kind) {
+    case StmtKind::Let: {
+        const std::function<bool(const Binding&)> declares = [&](const Binding& b) {
+            return (b.name && b.name->name == name)
+                   || std::any_of(b.elements.begin(), b.elements.end(), declares);
+        };
+        return declares(s.As<LetStmt>()->binding);
+    }
+    case StmtKind::Var:
+        return s.As<VarStmt>()->name.name == name;
+    case StmtKind::Assign: {
+        // x = ..., x += ..., and assignments to parts of x (x.f = ...).
+        const Expr* target = s.As<AssignStmt>()->target.get();
+        while (const auto* m = target->As<MemberExpr>()) {
+            target = m->base.get();
+        }
+        const auto* n = target->As<NameExpr>();
+        return !n || n->name == name;
+    }
+    case StmtKind::If: {
+        const auto& i = *s.As<IfStmt>();
+        return AssignsTo(*i.thenBlock, name) || (i.elseBranch && AssignsTo(*i.elseBranch, name));
+    }
+    case StmtKind::While:
+        return AssignsTo(*s.As<WhileStmt>()->body, name);
+    case StmtKind::For: {
+        const auto& f = *s.As<ForStmt>();
+        return f.variable.name == name || AssignsTo(*f.body, name);
+    }
+    case StmtKind::Block:
+        return AssignsTo(*s.As<BlockStmt>()->block, name);
+    case StmtKind::Return:
+    case StmtKind::Break:
+    case StmtKind::Continue:
+    case StmtKind::Expr:
+        return false;
+    }
+    return true;
+}
+
+bool AssignsTo(const frontend::Block& block, const std::string& name) {
+    return std::any_of(block.statements.begin(), block.statements.end(),
+                       [&](const StmtPtr& s) { return AssignsTo(*s, name); });
+}
+
+// Whether `block` assigns to the path `name` or appends to or samples it (statements: the
+// two return nothing), nested statements included.
+bool ChangesPath(const frontend::Block& block, const std::string& name);
+
+bool ChangesPath(const Stmt& s, const std::string& name) {
+    switch (s.kind) {
+    case StmtKind::Expr: {
+        const auto* call = s.As<ExprStmt>()->expr->As<CallExpr>();
+        const auto* member = call ? call->callee->As<MemberExpr>() : nullptr;
+        const auto* base = member ? member->base->As<NameExpr>() : nullptr;
+        return base && base->name == name
+               && (member->member.name == "append" || member->member.name == "sample");
+    }
+    case StmtKind::If: {
+        const auto& i = *s.As<IfStmt>();
+        return ChangesPath(*i.thenBlock, name)
+               || (i.elseBranch && ChangesPath(*i.elseBranch, name));
+    }
+    case StmtKind::While:
+        return ChangesPath(*s.As<WhileStmt>()->body, name);
+    case StmtKind::For:
+        return ChangesPath(*s.As<ForStmt>()->body, name);
+    case StmtKind::Block:
+        return ChangesPath(*s.As<BlockStmt>()->block, name);
+    default:
+        return AssignsTo(s, name);
+    }
+}
+
+bool ChangesPath(const frontend::Block& block, const std::string& name) {
+    return AssignsTo(block, name)
+           || std::any_of(block.statements.begin(), block.statements.end(),
+                          [&](const StmtPtr& s) { return ChangesPath(*s, name); });
+}
+
+} // namespace
+
 void Emitter::For(const ForStmt& s, int indent, std::ostringstream& out) {
     const std::string pad = Indent(indent);
     const std::string var = CppName(s.variable.name);
@@ -441,13 +544,19 @@ void Emitter::For(const ForStmt& s, int indent, std::ostringstream& out) {
     if (!kHeuristics.count(h)) {
         throw Unsupported{call->genericArgs[0].range, "unknown heuristic '" + h + "'"};
     }
-    // The candidates live in named locals for as long as the loop looks at them.
+    // The candidates live in named locals for as long as the loop looks at them; a slice of a
+    // local path that the loop does not assign to is a view of that path's slots.
     out << pad << "{\n";
     std::vector<std::string> names;
     for (const Argument& a : call->arguments) {
         const std::string name = "candidate" + std::to_string(temporaries_++);
-        out << pad << "    const aether::rt::Path& " << name << " = " << Expression(*a.value)
-            << ";\n";
+        const std::optional<std::string> view = SliceView(*a.value, *s.body);
+        // Weights are computed when the body asks for them, from the candidates as they are
+        // then: a path the body changes is copied, so that they stay the ones combine was given.
+        const auto* variable = a.value->As<NameExpr>();
+        const bool copy = variable && ChangesPath(*s.body, variable->name);
+        out << pad << "    const aether::rt::Path" << (copy ? " " : "& ") << name << " = "
+            << (view ? *view : Expression(*a.value)) << ";\n";
         names.push_back("&" + name);
     }
     out << pad << "    for (const aether::rt::Combination& " << var
@@ -461,6 +570,22 @@ void Emitter::For(const ForStmt& s, int indent, std::ostringstream& out) {
     Body(*s.body, indent + 2, out);
     scopes_.pop_back();
     out << pad << "    }\n" << pad << "}\n";
+}
+
+// P.slice(i, j) for a local path P that `body` leaves unassigned, as a view of P's slots:
+// P then outlives the view (declared outside the loop) and keeps the slots it shares
+// (sampled slots never change, and the view falls back to a copy where it would reach
+// others).
+std::optional<std::string> Emitter::SliceView(const Expr& e, const frontend::Block& body) {
+    const auto* call = e.As<CallExpr>();
+    const auto* member = call ? call->callee->As<MemberExpr>() : nullptr;
+    const auto* base = member ? member->base->As<NameExpr>() : nullptr;
+    if (!base || member->member.name != "slice" || call->arguments.size() != 2
+        || !IsLocal(base->name) || AssignsTo(body, base->name)) {
+        return std::nullopt;
+    }
+    return CppName(base->name) + ".SliceView(" + Expression(*call->arguments[0].value) + ", "
+           + Expression(*call->arguments[1].value) + ")";
 }
 
 std::string Emitter::TypeName(const TypeRef* type, SourceRange where) const {
