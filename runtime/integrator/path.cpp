@@ -478,13 +478,6 @@ bool Path::SampleEmitterDirect(int i, PathNode& node) {
     const Bsdf& bsdf = scene.materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
     const Vec3f wo = v.shading.ToLocal(Wo(i - 1));
     const Vec3f wi = v.shading.ToLocal(w);
-    // The bounce density of the same vertex, which MIS compares this one with: a point light
-    // has none (no direction reaches it), like DensityAt says.
-    node.hasAlternative = true;
-    node.alternative = StrategyId::BsdfBounce;
-    node.alternativePdf = node.delta || !(jacobian > 0)
-                              ? 0.0f
-                              : RouletteProbability(i) * BsdfDirectionPdf(bsdf, wo, wi) * jacobian;
     const Rgb beta =
         NodeAt(i - 1).beta * bsdf.Eval(wo, wi) * (std::abs(wi.z) * jacobian / node.pdf);
     // The segment was not found by a ray: its visibility is part of the integrand, tested only
@@ -496,9 +489,18 @@ bool Path::SampleEmitterDirect(int i, PathNode& node) {
         next.kind == Vertex::Kind::Environment
             ? !scene.raycaster.Occluded({OffsetRayOrigin(v.p, PointError(v.p), v.ng, w), w})
             : Unoccluded(scene.raycaster, v.p, v.ng, next.p, next.ng);
-    if (visible) {
-        node.beta = beta;
+    if (!visible) {
+        return true;
     }
+    node.beta = beta;
+    // The bounce density of the same vertex, which MIS compares this one with (where the
+    // contribution is 0, no weight is asked for, and DensityAt would give it): a point light
+    // has none (no direction reaches it), as DensityAt says.
+    node.hasAlternative = true;
+    node.alternative = StrategyId::BsdfBounce;
+    node.alternativePdf = node.delta || !(jacobian > 0)
+                              ? 0.0f
+                              : RouletteProbability(i) * BsdfDirectionPdf(bsdf, wo, wi) * jacobian;
     return true;
 }
 

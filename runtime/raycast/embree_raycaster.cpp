@@ -131,6 +131,9 @@ EmbreeRaycaster::EmbreeRaycaster() {
     // 0 * inf = NaN for an axis-aligned ray whose origin lies on a coordinate plane: such rays
     // (a camera at x = 0 looking along -z) would pass through everything.
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+    // Scenes are built once and traced millions of times: the slower, better build (spatial
+    // splits) pays for itself, as in Mitsuba.
+    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
     ThrowIfError("cannot create an Embree scene");
 }
 
