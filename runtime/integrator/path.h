@@ -3,8 +3,8 @@
 // slot's sampling found out memoized beside its vertex: the strategy's conditional density of
 // the vertex given the slots before it, and the throughput — the integrand's factors that the
 // prefix determines divided by the prefix's density. Vertices and memos live once per pixel
-// sample in a PathArena; a path holds their indices, so slicing copies no vertex, and a path
-// and its sub-paths never evaluate a density twice.
+// sample in a PathArena; a path's slots point at them, so slicing copies no vertex, and a
+// path and its sub-paths never evaluate a density twice.
 //
 // Measures: a surface vertex's density is per unit area; an environment vertex's per unit
 // solid angle. The camera's two slots (lens position, then the direction through the film)
