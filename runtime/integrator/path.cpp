@@ -143,6 +143,14 @@ Rgb EmittedTowards(const RenderScene& scene, const Vertex& v, Vec3f wo) {
     return area ? area->L(v.ng, wo) : Rgb(0);
 }
 
+// The bounce density per unit area (or solid angle, jacobian 1) of the direction wi at a vertex
+// whose BSDF and direction back along the path are bsdf and wo (shading frame), after Russian
+// roulette went on with probability q: one expression for every place that forms it, since
+// MIS needs them to agree bit for bit.
+inline float BounceDensityFrom(const Bsdf& bsdf, Vec3f wo, Vec3f wi, float q, float jacobian) {
+    return q * BsdfDirectionPdf(bsdf, wo, wi) * jacobian;
+}
+
 bool Connectable(const Vertex& v) {
     return v.kind == Vertex::Kind::Surface && v.material >= 0;
 }
@@ -213,33 +221,30 @@ void Path::Sample() {
 }
 
 Path Path::Slice(int64_t i, int64_t j) const {
-    Path p(*context_);
-    const int begin = static_cast<int>(std::clamp<int64_t>(i, 0, slotCount_));
-    const int end = static_cast<int>(std::clamp<int64_t>(j, begin, slotCount_));
-    std::memcpy(static_cast<void*>(p.slots_.data()), read_ + begin,
-                static_cast<size_t>(end - begin) * sizeof(slots_[0]));
-    p.slotCount_ = end - begin;
-    const uint64_t kept = p.slotCount_ == 64 ? ~uint64_t{0} : (uint64_t{1} << p.slotCount_) - 1;
-    for (size_t s = 0; s < strategySlots_.size(); ++s) {
-        p.strategySlots_[s] = (strategySlots_[s] >> begin) & kept;
-    }
-    p.vertexCount_ = std::max(0, std::min(end, vertexCount_) - begin);
-    p.failed_ = failed_ && end > vertexCount_;
-    return p;
+    return Sliced(i, j, false);
 }
 
 Path Path::SliceView(int64_t i, int64_t j) const {
+    return Sliced(i, j, true);
+}
+
+Path Path::Sliced(int64_t i, int64_t j, bool share) const {
+    Path p(*context_);
     const int begin = static_cast<int>(std::clamp<int64_t>(i, 0, slotCount_));
     const int end = static_cast<int>(std::clamp<int64_t>(j, begin, slotCount_));
-    if (end > vertexCount_) {
-        return Slice(i, j);
-    }
-    Path p(*context_);
-    p.read_ = read_ + begin;
-    p.slotCount_ = p.vertexCount_ = end - begin;
+    p.slotCount_ = end - begin;
+    p.vertexCount_ = std::max(0, std::min(end, vertexCount_) - begin);
+    p.failed_ = failed_ && end > vertexCount_;
     const uint64_t kept = p.slotCount_ == 64 ? ~uint64_t{0} : (uint64_t{1} << p.slotCount_) - 1;
     for (size_t s = 0; s < strategySlots_.size(); ++s) {
         p.strategySlots_[s] = (strategySlots_[s] >> begin) & kept;
+    }
+    // Slots not sampled yet would change under a view when this path is sampled.
+    if (share && end <= vertexCount_) {
+        p.read_ = read_ + begin;
+    } else {
+        std::memcpy(static_cast<void*>(p.slots_.data()), read_ + begin,
+                    static_cast<size_t>(p.slotCount_) * sizeof(slots_[0]));
     }
     return p;
 }
@@ -357,19 +362,25 @@ inline float Path::RouletteProbability(int i) const {
     return std::min(0.95f, std::max({beta.r, beta.g, beta.b}));
 }
 
-float Path::BounceDensity(int i, const Vertex& target, Vec3f* wiLocal) const {
+inline const Bsdf& Path::BsdfAt(int i, BsdfScratch& scratch) const {
+    const Vertex& v = VertexAt(i);
+    return context_->scene->materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
+}
+
+inline Vec3f Path::WoLocal(int i) const {
+    return VertexAt(i).shading.ToLocal(Wo(i));
+}
+
+float Path::BounceDensity(int i, const Vertex& target) const {
     const Vertex& v = VertexAt(i - 1);
     float jacobian = 0;
     const Vec3f w = Towards(v, target, &jacobian);
-    *wiLocal = v.shading.ToLocal(w);
     if (!(jacobian > 0)) {
         return 0;
     }
     BsdfScratch scratch;
-    const Bsdf& bsdf =
-        context_->scene->materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
-    const float pdf = BsdfDirectionPdf(bsdf, v.shading.ToLocal(Wo(i - 1)), *wiLocal);
-    return RouletteProbability(i) * pdf * jacobian;
+    return BounceDensityFrom(BsdfAt(i - 1, scratch), WoLocal(i - 1), v.shading.ToLocal(w),
+                             RouletteProbability(i), jacobian);
 }
 
 bool Path::SampleBsdfBounce(int i, PathNode& node) {
@@ -382,9 +393,8 @@ bool Path::SampleBsdfBounce(int i, PathNode& node) {
         return false;
     }
     BsdfScratch scratch;
-    const Bsdf& bsdf =
-        context_->scene->materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
-    const Vec3f wo = v.shading.ToLocal(Wo(i - 1));
+    const Bsdf& bsdf = BsdfAt(i - 1, scratch);
+    const Vec3f wo = WoLocal(i - 1);
     const std::optional<BsdfSample> s = SampleBsdfDirection(bsdf, wo, context_->sampler->Get2D());
     if (!s || !(s->pdf > 0) || s->weight.IsBlack()) {
         return false;
@@ -405,7 +415,7 @@ bool Path::SampleBsdfBounce(int i, PathNode& node) {
     // own density and another's evaluation of it agree; the throughput keeps the sample's own
     // weight, which is what makes the estimate unbiased.
     node.pdf =
-        s->delta ? q * s->pdf : q * BsdfDirectionPdf(bsdf, wo, v.shading.ToLocal(w)) * jacobian;
+        s->delta ? q * s->pdf : BounceDensityFrom(bsdf, wo, v.shading.ToLocal(w), q, jacobian);
     if (!(node.pdf > 0)) {
         return false;
     }
@@ -475,8 +485,8 @@ bool Path::SampleEmitterDirect(int i, PathNode& node) {
     const Vec3f w = Towards(v, next, &jacobian);
     node.wo = -w; // Backwards(v, next)
     BsdfScratch scratch;
-    const Bsdf& bsdf = scene.materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
-    const Vec3f wo = v.shading.ToLocal(Wo(i - 1));
+    const Bsdf& bsdf = BsdfAt(i - 1, scratch);
+    const Vec3f wo = WoLocal(i - 1);
     const Vec3f wi = v.shading.ToLocal(w);
     const Rgb beta =
         NodeAt(i - 1).beta * bsdf.Eval(wo, wi) * (std::abs(wi.z) * jacobian / node.pdf);
@@ -500,7 +510,7 @@ bool Path::SampleEmitterDirect(int i, PathNode& node) {
     node.alternative = StrategyId::BsdfBounce;
     node.alternativePdf = node.delta || !(jacobian > 0)
                               ? 0.0f
-                              : RouletteProbability(i) * BsdfDirectionPdf(bsdf, wo, wi) * jacobian;
+                              : BounceDensityFrom(bsdf, wo, wi, RouletteProbability(i), jacobian);
     return true;
 }
 
@@ -540,8 +550,7 @@ float Path::DensityAt(StrategyId strategy, int i) const {
             || (target.kind == Vertex::Kind::Surface && target.shape < 0)) {
             return 0;
         }
-        Vec3f wi;
-        return BounceDensity(i, target, &wi);
+        return BounceDensity(i, target);
     }
     case StrategyId::EmitterDirect: {
         if (i < 2 || !Connectable(VertexAt(i - 1))) {

@@ -12,6 +12,7 @@
 // both count as density 1 (MIS compares candidates that share them).
 #pragma once
 
+#include "bsdf/material.h"
 #include "estimator/mis.h"
 #include "integrator/render_scene.h"
 #include "integrator/vertex.h"
@@ -187,6 +188,8 @@ private:
     };
 
     void CopyFrom(const Path& other);
+    // Slice and SliceView: the slots shared (where all are sampled) or copied.
+    Path Sliced(int64_t i, int64_t j, bool share) const;
     // Gives a view its own copy of its slots before they are changed.
     void Own() {
         if (read_ != slots_.data()) {
@@ -212,8 +215,11 @@ private:
     bool Trace(int from, Vec3f w, Vertex* v) const;
     float RouletteProbability(int i) const;
     // The bounce density of `target` as the successor of vertex i - 1 (whose predecessor is
-    // vertex i - 2), and the direction towards it in the shading frame there.
-    float BounceDensity(int i, const Vertex& target, Vec3f* wiLocal) const;
+    // vertex i - 2).
+    float BounceDensity(int i, const Vertex& target) const;
+    // The BSDF at vertex i, and the direction back along the path there in its shading frame.
+    const Bsdf& BsdfAt(int i, BsdfScratch& scratch) const;
+    Vec3f WoLocal(int i) const;
     // StrategyPdf for a vertex i that exists.
     float DensityAt(StrategyId strategy, int i) const;
 
