@@ -429,11 +429,14 @@ void Emitter::Statement(const Stmt& s, int indent, std::ostringstream& out) {
 
 namespace {
 
-// Whether a statement of `block` (nested ones included) assigns to `name` or declares another
-// variable of that name (which later assignments would then mean).
-bool AssignsTo(const frontend::Block& block, const std::string& name);
+// What a loop body may do to a path variable that combine's candidates rely on: assign to it
+// (or declare another variable of that name, which later assignments would then mean) or,
+// with Mutating, also append to it or sample it (statements, as the two return nothing).
+enum class Change { Assigning, Mutating };
 
-bool AssignsTo(const Stmt& s, const std::string& name) {
+bool Changes(const frontend::Block& block, const std::string& name, Change change);
+
+bool Changes(const Stmt& s, const std::string& name, Change change) {
     switch (s.kind) {
     case StmtKind::Let: {
         const std::function<bool(const Binding&)> declares = [&](const Binding& b) {
@@ -455,63 +458,35 @@ bool AssignsTo(const Stmt& s, const std::string& name) {
     }
     case StmtKind::If: {
         const auto& i = *s.As<IfStmt>();
-        return AssignsTo(*i.thenBlock, name) || (i.elseBranch && AssignsTo(*i.elseBranch, name));
+        return Changes(*i.thenBlock, name, change)
+               || (i.elseBranch && Changes(*i.elseBranch, name, change));
     }
     case StmtKind::While:
-        return AssignsTo(*s.As<WhileStmt>()->body, name);
+        return Changes(*s.As<WhileStmt>()->body, name, change);
     case StmtKind::For: {
         const auto& f = *s.As<ForStmt>();
-        return f.variable.name == name || AssignsTo(*f.body, name);
+        return f.variable.name == name || Changes(*f.body, name, change);
     }
     case StmtKind::Block:
-        return AssignsTo(*s.As<BlockStmt>()->block, name);
+        return Changes(*s.As<BlockStmt>()->block, name, change);
+    case StmtKind::Expr: {
+        const auto* call = s.As<ExprStmt>()->expr->As<CallExpr>();
+        const auto* member = call ? call->callee->As<MemberExpr>() : nullptr;
+        const auto* base = member ? member->base->As<NameExpr>() : nullptr;
+        return change == Change::Mutating && base && base->name == name
+               && (member->member.name == "append" || member->member.name == "sample");
+    }
     case StmtKind::Return:
     case StmtKind::Break:
     case StmtKind::Continue:
-    case StmtKind::Expr:
         return false;
     }
     return true;
 }
 
-bool AssignsTo(const frontend::Block& block, const std::string& name) {
+bool Changes(const frontend::Block& block, const std::string& name, Change change) {
     return std::any_of(block.statements.begin(), block.statements.end(),
-                       [&](const StmtPtr& s) { return AssignsTo(*s, name); });
-}
-
-// Whether `block` assigns to the path `name` or appends to or samples it (statements: the
-// two return nothing), nested statements included.
-bool ChangesPath(const frontend::Block& block, const std::string& name);
-
-bool ChangesPath(const Stmt& s, const std::string& name) {
-    switch (s.kind) {
-    case StmtKind::Expr: {
-        const auto* call = s.As<ExprStmt>()->expr->As<CallExpr>();
-        const auto* member = call ? call->callee->As<MemberExpr>() : nullptr;
-        const auto* base = member ? member->base->As<NameExpr>() : nullptr;
-        return base && base->name == name
-               && (member->member.name == "append" || member->member.name == "sample");
-    }
-    case StmtKind::If: {
-        const auto& i = *s.As<IfStmt>();
-        return ChangesPath(*i.thenBlock, name)
-               || (i.elseBranch && ChangesPath(*i.elseBranch, name));
-    }
-    case StmtKind::While:
-        return ChangesPath(*s.As<WhileStmt>()->body, name);
-    case StmtKind::For:
-        return ChangesPath(*s.As<ForStmt>()->body, name);
-    case StmtKind::Block:
-        return ChangesPath(*s.As<BlockStmt>()->block, name);
-    default:
-        return AssignsTo(s, name);
-    }
-}
-
-bool ChangesPath(const frontend::Block& block, const std::string& name) {
-    return AssignsTo(block, name)
-           || std::any_of(block.statements.begin(), block.statements.end(),
-                          [&](const StmtPtr& s) { return ChangesPath(*s, name); });
+                       [&](const StmtPtr& s) { return Changes(*s, name, change); });
 }
 
 } // namespace
@@ -554,7 +529,7 @@ void Emitter::For(const ForStmt& s, int indent, std::ostringstream& out) {
         // Weights are computed when the body asks for them, from the candidates as they are
         // then: a path the body changes is copied, so that they stay the ones combine was given.
         const auto* variable = a.value->As<NameExpr>();
-        const bool copy = variable && ChangesPath(*s.body, variable->name);
+        const bool copy = variable && Changes(*s.body, variable->name, Change::Mutating);
         out << pad << "    const aether::rt::Path" << (copy ? " " : "& ") << name << " = "
             << (view ? *view : Expression(*a.value)) << ";\n";
         names.push_back("&" + name);
@@ -581,7 +556,7 @@ std::optional<std::string> Emitter::SliceView(const Expr& e, const frontend::Blo
     const auto* member = call ? call->callee->As<MemberExpr>() : nullptr;
     const auto* base = member ? member->base->As<NameExpr>() : nullptr;
     if (!base || member->member.name != "slice" || call->arguments.size() != 2
-        || !IsLocal(base->name) || AssignsTo(body, base->name)) {
+        || !IsLocal(base->name) || Changes(body, base->name, Change::Assigning)) {
         return std::nullopt;
     }
     return CppName(base->name) + ".SliceView(" + Expression(*call->arguments[0].value) + ", "
