@@ -3,6 +3,7 @@
 #include "shapes/shape_mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -49,6 +50,15 @@ Vec3f TriangleDpdu(Vec3f p0, Vec3f p1, Vec3f p2, Vec2f uv0, Vec2f uv1, Vec2f uv2
     return ((p0 - p2) * duv12.y - (p1 - p2) * duv02.y) / det;
 }
 
+// The texture coordinates at a triangle's corners; without any, the barycentrics parameterize
+// the triangle, as in Mitsuba.
+inline std::array<Vec2f, 3> CornerUvs(const TriangleMesh& mesh, const Triangle& tri) {
+    if (mesh.uvs.empty()) {
+        return {Vec2f{0, 0}, Vec2f{1, 0}, Vec2f{0, 1}};
+    }
+    return {mesh.uvs[tri.v0], mesh.uvs[tri.v1], mesh.uvs[tri.v2]};
+}
+
 } // namespace
 
 // The shading frame of every triangle of a flat mesh, one whose shading normal is constant
@@ -58,7 +68,6 @@ Vec3f TriangleDpdu(Vec3f p0, Vec3f p1, Vec3f p2, Vec2f uv0, Vec2f uv1, Vec2f uv2
 std::vector<SceneRaycaster::FlatTriangle> SceneRaycaster::FlatFrames(const TriangleMesh& mesh) {
     std::vector<FlatTriangle> frames;
     frames.reserve(mesh.triangles.size());
-    const bool hasUvs = !mesh.uvs.empty();
     for (const Triangle& tri : mesh.triangles) {
         const Vec3f p0 = mesh.positions[tri.v0], p1 = mesh.positions[tri.v1],
                     p2 = mesh.positions[tri.v2];
@@ -73,9 +82,7 @@ std::vector<SceneRaycaster::FlatTriangle> SceneRaycaster::FlatFrames(const Trian
                 ns = Normalize(n);
             }
         }
-        const Vec2f uv0 = hasUvs ? mesh.uvs[tri.v0] : Vec2f{0, 0};
-        const Vec2f uv1 = hasUvs ? mesh.uvs[tri.v1] : Vec2f{1, 0};
-        const Vec2f uv2 = hasUvs ? mesh.uvs[tri.v2] : Vec2f{0, 1};
+        const auto [uv0, uv1, uv2] = CornerUvs(mesh, tri);
         frames.push_back({FrameAlong(ns, TriangleDpdu(p0, p1, p2, uv0, uv1, uv2)), ng});
     }
     return frames;
@@ -190,11 +197,8 @@ SurfaceHit SceneRaycaster::Record(const Geometry& g, uint32_t primitive, float b
     const Vec3f p0 = mesh.positions[tri.v0], p1 = mesh.positions[tri.v1],
                 p2 = mesh.positions[tri.v2];
     const float b0 = 1 - b1 - b2;
-    // Without texture coordinates the barycentrics parameterize the triangle, as in Mitsuba.
-    const bool hasUvs = !mesh.uvs.empty();
-    const Vec2f uv0 = hasUvs ? mesh.uvs[tri.v0] : Vec2f{0, 0};
-    const Vec2f uv1 = hasUvs ? mesh.uvs[tri.v1] : Vec2f{1, 0};
-    const Vec2f uv2 = hasUvs ? mesh.uvs[tri.v2] : Vec2f{0, 1};
+    const auto [uv0, uv1, uv2] = CornerUvs(mesh, tri);
+    const Vec2f uv = uv0 * b0 + uv1 * b1 + uv2 * b2;
     const auto record = [&](const Frame& shading, Vec3f ng) {
         return SurfaceHit{SurfaceHit::Kind::Triangle,
                           0,
@@ -207,7 +211,7 @@ SurfaceHit SceneRaycaster::Record(const Geometry& g, uint32_t primitive, float b
                           b2,
                           ng,
                           shading,
-                          uv0 * b0 + uv1 * b1 + uv2 * b2,
+                          uv,
                           g.shape,
                           g.material,
                           g.emitter,
