@@ -12,6 +12,7 @@
 #include <cstring>
 #include <numbers>
 #include <optional>
+#include <utility>
 
 namespace aether::rt {
 
@@ -143,6 +144,16 @@ Rgb EmittedTowards(const RenderScene& scene, const Vertex& v, Vec3f wo) {
     return area ? area->L(v.ng, wo) : Rgb(0);
 }
 
+// beta times the radiance vertex v emits in the unit direction wo (most vertices a BSDF bounce
+// finds emit nothing: decided before the radiance is looked up).
+Rgb Contributed(const RenderScene& scene, const Vertex& v, const Rgb& beta, Vec3f wo) {
+    const bool emits = v.kind == Vertex::Kind::Environment || v.emitter >= 0;
+    if (!emits || beta.IsBlack()) {
+        return Rgb(0);
+    }
+    return beta * EmittedTowards(scene, v, wo);
+}
+
 // The bounce density per unit area (or solid angle, jacobian 1) of the direction wi at a vertex
 // whose BSDF and direction back along the path are bsdf and wo (shading frame), after Russian
 // roulette went on with probability q: one expression for every place that forms it, since
@@ -189,64 +200,50 @@ PathNode* PathArena::AddBlock() {
                 .value;
 }
 
+void Path::CopySlots(const Path& from, int begin, int end, int at) {
+    // Shared slots from the other path's source, own ones from its own (memmove: a path may be
+    // assigned a view of itself).
+    const int shared = std::clamp(from.sharedCount_, begin, end);
+    if (shared > begin) {
+        std::memmove(static_cast<void*>(slots_.data() + at), from.shared_ + begin,
+                     static_cast<size_t>(shared - begin) * sizeof(slots_[0]));
+    }
+    std::memmove(static_cast<void*>(slots_.data() + at + (shared - begin)),
+                 from.slots_.data() + shared,
+                 static_cast<size_t>(end - shared) * sizeof(slots_[0]));
+}
+
 void Path::CopyFrom(const Path& other) {
     slotCount_ = other.slotCount_;
     vertexCount_ = other.vertexCount_;
     failed_ = other.failed_;
     strategySlots_ = other.strategySlots_;
-    std::memcpy(static_cast<void*>(slots_.data()), other.read_,
-                static_cast<size_t>(slotCount_) * sizeof(slots_[0]));
+    CopySlots(other, 0, other.slotCount_, 0);
+    shared_ = nullptr;
+    sharedCount_ = 0;
 }
 
 void Path::Sample() {
-    Own();
     PathArena& arena = *context_->arena;
     while (!failed_ && vertexCount_ < slotCount_) {
         const int i = vertexCount_;
         PathNode& node = *arena.Add();
-        node.strategy = SlotAt(i).strategy;
+        Slot& slot = OwnSlot(i); // i >= vertexCount_ >= sharedCount_
+        node.strategy = slot.strategy;
         node.delta = false;
         node.hasAlternative = false;
-        node.previous = i > 0 ? SlotAt(i - 1).node : nullptr;
+        node.contribution = Rgb(0);
+        node.previous = i > 0 ? std::as_const(*this).SlotAt(i - 1).node : nullptr;
         // Linked before sampling: densities evaluated on the way read the vertex through it.
-        SlotAt(i).node = &node;
+        slot.node = &node;
         if (SampleSlot(i, node)) {
             ++vertexCount_;
         } else {
-            SlotAt(i).node = nullptr;
+            slot.node = nullptr;
             arena.RemoveLast();
             failed_ = true;
         }
     }
-}
-
-Path Path::Slice(int64_t i, int64_t j) const {
-    return Sliced(i, j, false);
-}
-
-Path Path::SliceView(int64_t i, int64_t j) const {
-    return Sliced(i, j, true);
-}
-
-Path Path::Sliced(int64_t i, int64_t j, bool share) const {
-    Path p(*context_);
-    const int begin = static_cast<int>(std::clamp<int64_t>(i, 0, slotCount_));
-    const int end = static_cast<int>(std::clamp<int64_t>(j, begin, slotCount_));
-    p.slotCount_ = end - begin;
-    p.vertexCount_ = std::max(0, std::min(end, vertexCount_) - begin);
-    p.failed_ = failed_ && end > vertexCount_;
-    const uint64_t kept = p.slotCount_ == 64 ? ~uint64_t{0} : (uint64_t{1} << p.slotCount_) - 1;
-    for (size_t s = 0; s < strategySlots_.size(); ++s) {
-        p.strategySlots_[s] = (strategySlots_[s] >> begin) & kept;
-    }
-    // Slots not sampled yet would change under a view when this path is sampled.
-    if (share && end <= vertexCount_) {
-        p.read_ = read_ + begin;
-    } else {
-        std::memcpy(static_cast<void*>(p.slots_.data()), read_ + begin,
-                    static_cast<size_t>(p.slotCount_) * sizeof(slots_[0]));
-    }
-    return p;
 }
 
 float Path::Pdf() const {
@@ -257,25 +254,17 @@ float Path::Pdf() const {
     return Complete() ? pdf : 0.0f;
 }
 
-Rgb Path::Contribution() const {
-    if (!Complete() || vertexCount_ < 2) {
-        return Rgb(0);
-    }
-    const PathNode& last = NodeAt(vertexCount_ - 1);
-    // Most vertices a BSDF bounce finds emit nothing: decided before the direction is read.
-    const bool emits = last.vertex.kind == Vertex::Kind::Environment || last.vertex.emitter >= 0;
-    if (!emits || last.beta.IsBlack()) {
-        return Rgb(0);
-    }
-    return last.beta * EmittedTowards(*context_->scene, last.vertex, Wo(vertexCount_ - 1));
+Rgb Path::ContributionWithoutMemo() const {
+    const int i = vertexCount_ - 1;
+    const PathNode& last = NodeAt(i);
+    return Contributed(*context_->scene, last.vertex, last.beta, Wo(last, i));
 }
 
-inline Vec3f Path::Wo(int i) const {
-    const PathNode& node = NodeAt(i);
+inline Vec3f Path::Wo(const PathNode& node, int i) const {
     return node.previous == SlotAt(i - 1).node ? node.wo : Backwards(VertexAt(i - 1), node.vertex);
 }
 
-bool Path::SampleSlot(int i, PathNode& node) {
+inline bool Path::SampleSlot(int i, PathNode& node) {
     switch (node.strategy) {
     case StrategyId::SensorPosition:
         return SampleSensorPosition(i, node);
@@ -299,7 +288,7 @@ bool Path::SampleSensorPosition(int i, PathNode& node) {
     v.kind = Vertex::Kind::Sensor;
     v.p = camera.SampleLens(u);
     v.ng = camera.Forward();
-    v.shading = Frame::FromZ(camera.Forward());
+    v.shading = camera.LensFrame();
     v.uv = u;
     v.material = v.emitter = v.shape = -1;
     v.primitive = 0;
@@ -332,6 +321,7 @@ bool Path::SampleSensorDirection(int i, PathNode& node) {
     }
     node.pdf = 1;
     node.beta = Rgb(1);
+    node.contribution = Contributed(*context_->scene, node.vertex, node.beta, node.wo);
     return true;
 }
 
@@ -354,47 +344,51 @@ bool Path::Trace(int from, Vec3f w, Vertex* v) const {
     return false;
 }
 
-inline float Path::RouletteProbability(int i) const {
+inline float Path::RouletteProbability(int i, const PathNode& before) const {
     if (i - 1 < context_->rouletteDepth) {
         return 1;
     }
-    const Rgb beta = NodeAt(i - 1).beta;
+    const Rgb& beta = before.beta;
     return std::min(0.95f, std::max({beta.r, beta.g, beta.b}));
 }
 
-inline const Bsdf& Path::BsdfAt(int i, BsdfScratch& scratch) const {
-    const Vertex& v = VertexAt(i);
+inline const Bsdf& Path::BsdfAt(const Vertex& v, BsdfScratch& scratch) const {
     return context_->scene->materials[static_cast<size_t>(v.material)].AtOrShared(v.uv, scratch);
 }
 
-inline Vec3f Path::WoLocal(int i) const {
-    return VertexAt(i).shading.ToLocal(Wo(i));
+inline Vec3f Path::WoLocal(const PathNode& node, int i) const {
+    return node.vertex.shading.ToLocal(Wo(node, i));
 }
 
 float Path::BounceDensity(int i, const Vertex& target) const {
-    const Vertex& v = VertexAt(i - 1);
+    const PathNode& before = NodeAt(i - 1);
+    const Vertex& v = before.vertex;
     float jacobian = 0;
     const Vec3f w = Towards(v, target, &jacobian);
     if (!(jacobian > 0)) {
         return 0;
     }
     BsdfScratch scratch;
-    return BounceDensityFrom(BsdfAt(i - 1, scratch), WoLocal(i - 1), v.shading.ToLocal(w),
-                             RouletteProbability(i), jacobian);
+    return BounceDensityFrom(BsdfAt(v, scratch), WoLocal(before, i - 1), v.shading.ToLocal(w),
+                             RouletteProbability(i, before), jacobian);
 }
 
 bool Path::SampleBsdfBounce(int i, PathNode& node) {
-    if (i < 2 || !Connectable(VertexAt(i - 1))) {
+    if (i < 2) {
         return false;
     }
-    const Vertex& v = VertexAt(i - 1);
-    const float q = RouletteProbability(i);
+    const PathNode& before = *node.previous; // the node of slot i - 1
+    const Vertex& v = before.vertex;
+    if (!Connectable(v)) {
+        return false;
+    }
+    const float q = RouletteProbability(i, before);
     if (q < 1 && !(context_->sampler->Get1D() < q)) {
         return false;
     }
     BsdfScratch scratch;
-    const Bsdf& bsdf = BsdfAt(i - 1, scratch);
-    const Vec3f wo = WoLocal(i - 1);
+    const Bsdf& bsdf = BsdfAt(v, scratch);
+    const Vec3f wo = WoLocal(before, i - 1);
     const std::optional<BsdfSample> s = SampleBsdfDirection(bsdf, wo, context_->sampler->Get2D());
     if (!s || !(s->pdf > 0) || s->weight.IsBlack()) {
         return false;
@@ -419,12 +413,18 @@ bool Path::SampleBsdfBounce(int i, PathNode& node) {
     if (!(node.pdf > 0)) {
         return false;
     }
-    node.beta = NodeAt(i - 1).beta * s->weight * (1 / q);
+    node.beta = before.beta * s->weight * (1 / q);
+    node.contribution = Contributed(*context_->scene, next, node.beta, node.wo);
     return true;
 }
 
 bool Path::SampleEmitterDirect(int i, PathNode& node) {
-    if (i < 2 || !Connectable(VertexAt(i - 1))) {
+    if (i < 2) {
+        return false;
+    }
+    const PathNode& before = *node.previous; // the node of slot i - 1
+    const Vertex& v = before.vertex;
+    if (!Connectable(v)) {
         return false;
     }
     const RenderScene& scene = *context_->scene;
@@ -454,7 +454,7 @@ bool Path::SampleEmitterDirect(int i, PathNode& node) {
         pdf = pmf * pdfDirection;
     } else if (e.sphere) {
         const Sphere sphere = *scene.raycaster.SphereShape(e.shape);
-        const Vec3f from = VertexAt(i - 1).p;
+        const Vec3f from = v.p;
         const std::optional<SpherePoint> cone = SampleSphereCone(sphere, from, u);
         const Vec3f n = cone ? cone->n : SampleUniformSphere(u);
         SetSurfaceVertex(next, scene.raycaster.SphereSurface(e.shape, n),
@@ -473,7 +473,6 @@ bool Path::SampleEmitterDirect(int i, PathNode& node) {
     if (!(pdf > 0)) {
         return false;
     }
-    const Vertex& v = VertexAt(i - 1);
     // As for the bounce: the density StrategyPdf gives at the point, which for an environment
     // sums over every environment emitter that could have produced the direction.
     node.pdf = node.delta || evaluated ? pdf : DensityAt(StrategyId::EmitterDirect, i);
@@ -485,14 +484,17 @@ bool Path::SampleEmitterDirect(int i, PathNode& node) {
     const Vec3f w = Towards(v, next, &jacobian);
     node.wo = -w; // Backwards(v, next)
     BsdfScratch scratch;
-    const Bsdf& bsdf = BsdfAt(i - 1, scratch);
-    const Vec3f wo = WoLocal(i - 1);
+    const Bsdf& bsdf = BsdfAt(v, scratch);
+    const Vec3f wo = WoLocal(before, i - 1);
     const Vec3f wi = v.shading.ToLocal(w);
-    const Rgb beta =
-        NodeAt(i - 1).beta * bsdf.Eval(wo, wi) * (std::abs(wi.z) * jacobian / node.pdf);
+    const Rgb beta = before.beta * bsdf.Eval(wo, wi) * (std::abs(wi.z) * jacobian / node.pdf);
     // The segment was not found by a ray: its visibility is part of the integrand, tested only
     // where the rest of the contribution is not 0.
-    if (beta.IsBlack() || EmittedTowards(scene, next, node.wo).IsBlack()) {
+    if (beta.IsBlack()) {
+        return true;
+    }
+    const Rgb le = EmittedTowards(scene, next, node.wo);
+    if (le.IsBlack()) {
         return true;
     }
     const bool visible =
@@ -503,14 +505,16 @@ bool Path::SampleEmitterDirect(int i, PathNode& node) {
         return true;
     }
     node.beta = beta;
+    node.contribution = beta * le;
     // The bounce density of the same vertex, which MIS compares this one with (where the
     // contribution is 0, no weight is asked for, and DensityAt would give it): a point light
     // has none (no direction reaches it), as DensityAt says.
     node.hasAlternative = true;
     node.alternative = StrategyId::BsdfBounce;
-    node.alternativePdf = node.delta || !(jacobian > 0)
-                              ? 0.0f
-                              : BounceDensityFrom(bsdf, wo, wi, RouletteProbability(i), jacobian);
+    node.alternativePdf =
+        node.delta || !(jacobian > 0)
+            ? 0.0f
+            : BounceDensityFrom(bsdf, wo, wi, RouletteProbability(i, before), jacobian);
     return true;
 }
 
@@ -603,27 +607,23 @@ std::string UnsupportedScene(const RenderScene& scene, std::span<const StrategyI
     return {};
 }
 
-Combinations::Combinations(MisHeuristic heuristic, std::initializer_list<const Path*> paths)
-    : heuristic_(heuristic) {
-    candidateCount_ = std::min(static_cast<int>(paths.size()), kMaxCandidates);
-    std::copy_n(paths.begin(), candidateCount_, candidates_.begin());
-    for (int i = 0; i < candidateCount_; ++i) {
-        if (candidates_[static_cast<size_t>(i)]->Complete()) {
-            items_[static_cast<size_t>(count_++)] = {candidates_[static_cast<size_t>(i)], this, i};
-        }
+float CandidateWeight(MisHeuristic h, std::span<const Path* const> candidates, int i) {
+    std::array<float, kMaxCombineCandidates> ratios; // [0, n) set below
+    const size_t n = std::min(candidates.size(), ratios.size());
+    if (i < 0 || static_cast<size_t>(i) >= n) {
+        return 0;
     }
-}
-
-float Combinations::Weight(int i) const {
-    const int n = candidateCount_;
-    const Path& path = *candidates_[static_cast<size_t>(i)];
-    std::array<float, kMaxCandidates> ratios; // [0, n) set below
+    const Path& path = *candidates[static_cast<size_t>(i)];
+    ratios[static_cast<size_t>(i)] = 1;
     // ratios[j]: candidate j's density of this path over this candidate's own, a product over
     // the slots where their strategies differ (equal ones give equal factors).
-    for (int j = 0; j < n; ++j) {
-        const Path& other = *candidates_[static_cast<size_t>(j)];
-        if (j == i || other.SlotCount() != path.SlotCount()) {
-            ratios[static_cast<size_t>(j)] = j == i ? 1.0f : 0.0f;
+    for (size_t j = 0; j < n; ++j) {
+        const Path& other = *candidates[j];
+        if (j == static_cast<size_t>(i)) {
+            continue;
+        }
+        if (other.SlotCount() != path.SlotCount()) {
+            ratios[j] = 0;
             continue;
         }
         float r = 1;
@@ -635,10 +635,9 @@ float Combinations::Weight(int i) const {
             r = own > 0 && !path.SlotDelta(k) ? r * (path.MemoizedPdf(other.Strategy(k), k) / own)
                                               : 0.0f;
         }
-        ratios[static_cast<size_t>(j)] = r;
+        ratios[j] = r;
     }
-    return RatioWeight(heuristic_, std::span<const float>(ratios.data(), static_cast<size_t>(n)),
-                       i);
+    return RatioWeight(h, std::span<const float>(ratios.data(), n), i);
 }
 
 } // namespace aether::rt

@@ -19,10 +19,10 @@
 #include "math/rgb.h"
 #include "sampler/sampler.h"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
-#include <initializer_list>
 #include <memory>
 #include <span>
 #include <string>
@@ -65,7 +65,10 @@ struct PathNode {
     bool hasAlternative;
     StrategyId alternative;
     float alternativePdf;
-    Rgb beta;                 // throughput up to and including this vertex
+    Rgb beta; // throughput up to and including this vertex
+    // beta times the radiance the vertex emits towards the one before it: the contribution of
+    // a path ending here (0 where the vertex emits nothing or beta is 0).
+    Rgb contribution;
     const PathNode* previous; // the node before it when it was sampled (null for the first)
 };
 
@@ -110,14 +113,13 @@ class Path {
 public:
     static constexpr int kCapacity = 64;
 
-    explicit Path(const PathContext& context) : context_(&context), read_(slots_.data()) {}
+    explicit Path(const PathContext& context) : context_(&context) {}
     // Copies only the slots in use; a copy of a view (SliceView) is an ordinary path.
-    Path(const Path& other) : context_(other.context_), read_(slots_.data()) { CopyFrom(other); }
+    Path(const Path& other) : context_(other.context_) { CopyFrom(other); }
     Path& operator=(const Path& other) {
         if (this != &other) {
             context_ = other.context_;
             CopyFrom(other);
-            read_ = slots_.data();
         }
         return *this;
     }
@@ -128,13 +130,12 @@ public:
     int64_t Size() const { return failed_ ? vertexCount_ : slotCount_; }
     // Reserves the next slot (nothing when the path is full).
     void Append(StrategyId strategy, int64_t x = 0, int64_t y = 0) {
-        Own();
         if (slotCount_ == kCapacity) {
             return;
         }
         strategySlots_[static_cast<size_t>(strategy)] |= uint64_t{1} << slotCount_;
-        SlotAt(slotCount_++) = {strategy, static_cast<int32_t>(x), static_cast<int32_t>(y),
-                                nullptr};
+        OwnSlot(slotCount_++) = {strategy, static_cast<int32_t>(x), static_cast<int32_t>(y),
+                                 nullptr};
     }
     // Samples the reserved slots in order.
     void Sample();
@@ -145,10 +146,11 @@ public:
     // valid for prefixes (i = 0).
     Path Slice(int64_t i, int64_t j) const;
     // The same slots as a view that reads this path's slots instead of copying them, valid only
-    // while this path is neither assigned nor destroyed: the integrator back end uses it for
-    // combine's candidates where it can tell. Appending to or sampling a view first gives it
-    // its own slots. A Slice where [i, j) reaches slots not sampled yet, which sampling this
-    // path would change.
+    // while this path is neither assigned nor destroyed: the integrator back end uses it where
+    // it can tell (combine's candidates, a slice that a block extends). Slots appended to a
+    // view are its own, after the shared ones (sampled slots never change, so nothing written
+    // is shared). A Slice where [i, j) reaches slots not sampled yet, which sampling this path
+    // would change.
     Path SliceView(int64_t i, int64_t j) const;
     // Whether every reserved slot holds a vertex.
     bool Complete() const { return vertexCount_ == slotCount_ && slotCount_ > 0; }
@@ -156,7 +158,15 @@ public:
     // The density of the whole path: the product of its slots' conditional densities.
     float Pdf() const;
     // The measurement contribution divided by the density (0 for an incomplete path).
-    Rgb Contribution() const;
+    Rgb Contribution() const {
+        if (!Complete() || vertexCount_ < 2) {
+            return Rgb(0);
+        }
+        const PathNode& last = NodeAt(vertexCount_ - 1);
+        // The memo holds unless the slice does not begin where the vertex's path did.
+        return last.previous == SlotAt(vertexCount_ - 2).node ? last.contribution
+                                                              : ContributionWithoutMemo();
+    }
     Rgb Integrand() const { return Contribution() * Pdf(); }
 
     // The density that `strategy` would give vertex i given the vertices before it, evaluated.
@@ -190,22 +200,21 @@ private:
     void CopyFrom(const Path& other);
     // Slice and SliceView: the slots shared (where all are sampled) or copied.
     Path Sliced(int64_t i, int64_t j, bool share) const;
-    // Gives a view its own copy of its slots before they are changed.
-    void Own() {
-        if (read_ != slots_.data()) {
-            CopyFrom(*this);
-            read_ = slots_.data();
-        }
-    }
+    // Copies slots [begin, end) to the same number of own slots from `at` on.
+    void CopySlots(const Path& from, int begin, int end, int at);
     bool Sampled(int64_t i) const { return i >= 0 && i < vertexCount_; }
-    // Writes go to the path's own slots (after Own()), reads through read_.
-    Slot& SlotAt(int i) { return slots_[static_cast<size_t>(i)].value; }
-    const Slot& SlotAt(int i) const { return read_[i].value; }
+    // Writes go to the path's own slots, which begin after the shared ones (i >= sharedCount_);
+    // reads of the shared ones go through shared_.
+    Slot& OwnSlot(int i) { return slots_[static_cast<size_t>(i)].value; }
+    const Slot& SlotAt(int i) const {
+        return (i < sharedCount_ ? shared_ : slots_.data())[i].value;
+    }
     const PathNode& NodeAt(int i) const { return *SlotAt(i).node; }
     const Vertex& VertexAt(int i) const { return NodeAt(i).vertex; }
-    // The unit direction from vertex i towards vertex i - 1.
-    Vec3f Wo(int i) const;
+    // The unit direction from vertex i (whose node is `node`) towards vertex i - 1.
+    Vec3f Wo(const PathNode& node, int i) const;
 
+    Rgb ContributionWithoutMemo() const;
     bool SampleSlot(int i, PathNode& node);
     bool SampleSensorPosition(int i, PathNode& node);
     bool SampleSensorDirection(int i, PathNode& node);
@@ -213,13 +222,15 @@ private:
     bool SampleEmitterDirect(int i, PathNode& node);
     // The vertex the ray from vertex `from` in direction `w` reaches, if any.
     bool Trace(int from, Vec3f w, Vertex* v) const;
-    float RouletteProbability(int i) const;
+    // Slot i's probability of going on, from the node of slot i - 1.
+    float RouletteProbability(int i, const PathNode& before) const;
     // The bounce density of `target` as the successor of vertex i - 1 (whose predecessor is
     // vertex i - 2).
     float BounceDensity(int i, const Vertex& target) const;
-    // The BSDF at vertex i, and the direction back along the path there in its shading frame.
-    const Bsdf& BsdfAt(int i, BsdfScratch& scratch) const;
-    Vec3f WoLocal(int i) const;
+    // The BSDF at a vertex, and the direction back along the path at vertex i (whose node is
+    // `node`) in its shading frame.
+    const Bsdf& BsdfAt(const Vertex& v, BsdfScratch& scratch) const;
+    Vec3f WoLocal(const PathNode& node, int i) const;
     // StrategyPdf for a vertex i that exists.
     float DensityAt(StrategyId strategy, int i) const;
 
@@ -230,52 +241,93 @@ private:
     // strategies is then a few word operations (Combinations does it for every pair).
     std::array<uint64_t, kStrategyCount> strategySlots_{};
     std::array<Uninitialized<Slot>, kCapacity> slots_;
-    // The slots read: slots_, or for a view another path's.
-    const Uninitialized<Slot>* read_;
+    // A view's first sharedCount_ slots, another path's (0 for a path that owns all its slots).
+    const Uninitialized<Slot>* shared_ = nullptr;
+    int sharedCount_ = 0;
 };
+
+// Inline: integrators slice prefixes (i = 0) of paths they just sampled, which folds most of
+// this away.
+inline Path Path::Sliced(int64_t i, int64_t j, bool share) const {
+    Path p(*context_);
+    const int begin = static_cast<int>(std::clamp<int64_t>(i, 0, slotCount_));
+    const int end = static_cast<int>(std::clamp<int64_t>(j, begin, slotCount_));
+    p.slotCount_ = end - begin;
+    p.vertexCount_ = std::max(0, std::min(end, vertexCount_) - begin);
+    p.failed_ = failed_ && end > vertexCount_;
+    const uint64_t kept = p.slotCount_ == 64 ? ~uint64_t{0} : (uint64_t{1} << p.slotCount_) - 1;
+    for (size_t s = 0; s < strategySlots_.size(); ++s) {
+        p.strategySlots_[s] = (strategySlots_[s] >> begin) & kept;
+    }
+    // Slots not sampled yet would change under a view when this path is sampled; a view reads
+    // one array (a range across this view's shared and own slots is copied).
+    if (share && end <= vertexCount_ && (end <= sharedCount_ || begin >= sharedCount_)) {
+        p.shared_ = (end <= sharedCount_ ? shared_ : slots_.data()) + begin;
+        p.sharedCount_ = p.slotCount_;
+    } else {
+        p.CopySlots(*this, begin, end, 0);
+    }
+    return p;
+}
+
+inline Path Path::Slice(int64_t i, int64_t j) const {
+    return Sliced(i, j, false);
+}
+
+inline Path Path::SliceView(int64_t i, int64_t j) const {
+    return Sliced(i, j, true);
+}
 
 // Why the strategies cannot render the scene (a material without a sampling strategy), empty
 // when they can.
 std::string UnsupportedScene(const RenderScene& scene, std::span<const StrategyId> strategies);
 
-class Combinations;
+// The MIS weight of heuristic h for candidate i of combine's candidates (complete or not):
+// every candidate's strategies are evaluated on candidate i (slots where two candidates use the
+// same strategy give equal factors and are skipped).
+float CandidateWeight(MisHeuristic h, std::span<const Path* const> candidates, int i);
+// The most candidates one combine takes (the weight keeps one ratio per candidate).
+inline constexpr size_t kMaxCombineCandidates = 64;
 
 // A candidate of combine<h>(...): one of the paths, and its MIS weight, computed when asked for.
 struct Combination {
     const Path* path;
-    const Combinations* of;
+    MisHeuristic heuristic;
+    std::span<const Path* const> candidates;
     int index; // among the candidates
 
-    float Weight() const;
+    float Weight() const { return CandidateWeight(heuristic, candidates, index); }
     // Weight() * value without computing the weight where value is 0 (the weight is finite,
     // so the product is the same): most candidates of a path tracer contribute nothing.
     Rgb Weighted(const Rgb& value) const { return value.IsBlack() ? Rgb(0) : value * Weight(); }
 };
 
-// The candidates that were sampled completely, with weights of heuristic h over all of them:
-// every candidate's strategies are evaluated on every complete candidate (slots where two
-// candidates use the same strategy give equal factors and are skipped).
+// The candidates of combine<h>(c1, ..., cN) that were sampled completely, with their weights
+// over all N. Lives where it is made (its combinations refer to its candidates).
+template <size_t N>
 class Combinations {
 public:
-    Combinations(MisHeuristic heuristic, std::initializer_list<const Path*> paths);
+    static_assert(N >= 1 && N <= kMaxCombineCandidates);
+
+    Combinations(MisHeuristic heuristic, const Path* const (&paths)[N]) {
+        std::copy_n(paths, N, candidates_.begin());
+        for (size_t i = 0; i < N; ++i) {
+            if (paths[i]->Complete()) {
+                items_[static_cast<size_t>(count_++)] = {paths[i], heuristic, candidates_,
+                                                         static_cast<int>(i)};
+            }
+        }
+    }
+    Combinations(const Combinations&) = delete;
+    Combinations& operator=(const Combinations&) = delete;
 
     const Combination* begin() const { return items_.data(); }
     const Combination* end() const { return items_.data() + count_; }
 
 private:
-    friend struct Combination;
-    static constexpr int kMaxCandidates = 64;
-    float Weight(int i) const;
-
-    MisHeuristic heuristic_;
-    int candidateCount_ = 0;
-    std::array<const Path*, kMaxCandidates> candidates_;
-    std::array<Combination, kMaxCandidates> items_;
+    std::array<const Path*, N> candidates_;
+    std::array<Combination, N> items_;
     int count_ = 0;
 };
-
-inline float Combination::Weight() const {
-    return of->Weight(index);
-}
 
 } // namespace aether::rt

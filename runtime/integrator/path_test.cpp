@@ -370,9 +370,9 @@ TEST_CASE("a pixel sample with more vertices than the arena's first block", "[in
     }
 }
 
-// A view reads the slots of the path it views; appending to it or sampling it gives it its
-// own, and leaves that path alone. Over slots not sampled yet it is an ordinary slice.
-TEST_CASE("a slice view reads like a slice and copies on change", "[integrator][path]") {
+// A view reads the slots of the path it views; what is appended to it and sampled is its own,
+// and leaves that path alone. Over slots not sampled yet it is an ordinary slice.
+TEST_CASE("a slice view reads like a slice, and what it appends is its own", "[integrator][path]") {
     Setup s(Box("0.7"));
     s.ForEach(200, 4, [&](const Path& cam) {
         for (int64_t i = 0; i <= cam.Size(); ++i) {
@@ -403,6 +403,10 @@ TEST_CASE("a slice view reads like a slice and copies on change", "[integrator][
         CHECK(cam[2].p == third);
         CHECK(view[2].p == third);
         CHECK(view.Strategy(3) == StrategyId::EmitterDirect);
+        // The same extension of a copied slice samples the same vertex from the same numbers.
+        Path slice = cam.Slice(0, 3);
+        slice.Append(StrategyId::EmitterDirect);
+        CHECK(view.SlotsDifferingFrom(slice) == 0);
     });
     // A path whose last slots failed: a view reaching them is a slice, incomplete like it.
     s.ForEach(200, 8, [&](const Path& cam) {
@@ -411,6 +415,44 @@ TEST_CASE("a slice view reads like a slice and copies on change", "[integrator][
             CHECK(!view.Complete());
             CHECK(view.Size() == cam.Size());
         }
+    });
+}
+
+// Views of views, copies of extended views and a path assigned a view of itself: each reads
+// the slots the equivalent copied slices hold (a view of an extended view reads one array, so
+// a range across its shared and own slots is copied).
+TEST_CASE("views of extended views and their copies read the right slots", "[integrator][path]") {
+    Setup s(Box("0.7"));
+    s.ForEach(200, 4, [&](const Path& cam) {
+        if (cam.Size() < 4) {
+            return;
+        }
+        Path extended = cam.SliceView(0, 3);
+        extended.Append(StrategyId::EmitterDirect);
+        extended.Sample();
+        if (!extended.Complete()) {
+            return;
+        }
+        const auto same = [](const Path& a, const Path& b) {
+            REQUIRE(a.SlotCount() == b.SlotCount());
+            CHECK(a.SlotsDifferingFrom(b) == 0);
+            for (int64_t k = 0; k < a.Size(); ++k) {
+                CHECK(a[k].p == b[k].p);
+                CHECK(a.SlotPdf(k) == b.SlotPdf(k));
+            }
+        };
+        const Path copy = extended; // owns every slot
+        for (int64_t i = 0; i <= 4; ++i) {
+            for (int64_t j = i; j <= 4; ++j) {
+                same(extended.SliceView(i, j), copy.Slice(i, j));
+                same(extended.SliceView(0, 4).SliceView(i, j), copy.Slice(i, j));
+            }
+        }
+        CHECK(copy[3].p == extended[3].p);
+        CHECK(copy[2].p == cam[2].p);
+        Path self = copy;
+        self = self.SliceView(1, 4);
+        same(self, copy.Slice(1, 4));
     });
 }
 

@@ -10,8 +10,8 @@ namespace aether::rt {
 ThinLensCamera::ThinLensCamera(const SensorDesc& sensor)
     : pinhole_(sensor), cameraToWorld_(sensor.toWorld), worldToCamera_(sensor.toWorld.Inverse()),
       forward_(Normalize(sensor.toWorld.ApplyVector({0, 0, 1}))),
-      apertureRadius_(sensor.apertureRadius), focusDistance_(sensor.focusDistance),
-      nearClip_(sensor.nearClip), farClip_(sensor.farClip) {}
+      lensFrame_(Frame::FromZ(forward_)), apertureRadius_(sensor.apertureRadius),
+      focusDistance_(sensor.focusDistance), nearClip_(sensor.nearClip), farClip_(sensor.farClip) {}
 
 Vec3f ThinLensCamera::SampleLens(Vec2f u) const {
     const Vec2f disk = apertureRadius_ * SampleUniformDiskConcentric(u);

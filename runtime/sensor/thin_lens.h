@@ -5,6 +5,7 @@
 // depends on the lens point it is seen from.
 #pragma once
 
+#include "math/frame.h"
 #include "math/transform.h"
 #include "math/vector.h"
 #include "scene/scene_description.h"
@@ -29,6 +30,8 @@ public:
     float FocusDistance() const { return focusDistance_; }
     // The lens's normal, the camera's forward axis, for geometry terms at the lens.
     Vec3f Forward() const { return forward_; }
+    // A frame whose z axis is Forward() (Frame::FromZ of it, kept: every path starts there).
+    const Frame& LensFrame() const { return lensFrame_; }
 
     // The world point on the lens for a uniform sample (concentric disk, as Mitsuba).
     Vec3f SampleLens(Vec2f u) const;
@@ -49,6 +52,7 @@ private:
     PerspectiveCamera pinhole_; // the same camera with the aperture shrunk to its centre
     Transform cameraToWorld_, worldToCamera_;
     Vec3f forward_;
+    Frame lensFrame_;
     float apertureRadius_, focusDistance_, nearClip_, farClip_;
 };
 

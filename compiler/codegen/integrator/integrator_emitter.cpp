@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <span>
 #include <sstream>
 #include <vector>
 
@@ -65,13 +66,15 @@ private:
     std::string IfExpression(const IfExpr& e);
     std::optional<std::string> IntegrandOf(const Expr& e);
     std::optional<std::string> Contribution(const Expr& numerator, const Expr& denominator);
-    std::optional<std::string> SliceView(const Expr& e, const frontend::Block& body);
+    std::optional<std::string> SliceView(const Expr& e, std::span<const StmtPtr> scope);
     std::string PathOperand(const Expr& e);
     std::string Block(const frontend::Block& block, int indent);
 
     // ------------------------------------------------------------------ statements
     void Statement(const Stmt& s, int indent, std::ostringstream& out);
     void Body(const frontend::Block& block, int indent, std::ostringstream& out);
+    void Var(const VarStmt& var, std::span<const StmtPtr> rest, int indent,
+             std::ostringstream& out);
     void For(const ForStmt& s, int indent, std::ostringstream& out);
 
     std::string Function(const FunctionItem& f, bool isPixel);
@@ -192,8 +195,7 @@ std::optional<std::string> Emitter::IntegrandOf(const Expr& e) {
 // A path read within one expression: a slice of a local path there is a view, since nothing
 // in an expression assigns to the local.
 std::string Emitter::PathOperand(const Expr& e) {
-    static const frontend::Block kNothing;
-    if (const std::optional<std::string> view = SliceView(e, kNothing)) {
+    if (const std::optional<std::string> view = SliceView(e, {})) {
         return *view;
     }
     return Expression(e);
@@ -347,8 +349,13 @@ std::string Emitter::MethodCall(const MemberExpr& member, const CallExpr& call) 
 
 void Emitter::Body(const frontend::Block& block, int indent, std::ostringstream& out) {
     scopes_.emplace_back();
-    for (const StmtPtr& s : block.statements) {
-        Statement(*s, indent, out);
+    const std::span<const StmtPtr> statements(block.statements);
+    for (size_t i = 0; i < statements.size(); ++i) {
+        if (const auto* var = statements[i]->As<VarStmt>()) {
+            Var(*var, statements.subspan(i + 1), indent, out);
+        } else {
+            Statement(*statements[i], indent, out);
+        }
     }
     if (block.tail) {
         throw Unsupported{block.tail->range, "a block's value is only allowed in if-expressions"};
@@ -369,13 +376,9 @@ void Emitter::Statement(const Stmt& s, int indent, std::ostringstream& out) {
         out << pad << "const auto " << CppName(let.binding.name->name) << " = " << value << ";\n";
         return;
     }
-    case StmtKind::Var: {
-        const auto& var = *s.As<VarStmt>();
-        const std::string value = Expression(*var.value);
-        Declare(var.name.name);
-        out << pad << "auto " << CppName(var.name.name) << " = " << value << ";\n";
+    case StmtKind::Var:
+        Var(*s.As<VarStmt>(), {}, indent, out);
         return;
-    }
     case StmtKind::Assign: {
         const auto& a = *s.As<AssignStmt>();
         out << pad << Expression(*a.target) << " " << Spelling(a.op) << " " << Expression(*a.value)
@@ -484,12 +487,62 @@ bool Changes(const Stmt& s, const std::string& name, Change change) {
     return true;
 }
 
-bool Changes(const frontend::Block& block, const std::string& name, Change change) {
-    return std::any_of(block.statements.begin(), block.statements.end(),
+bool Changes(std::span<const StmtPtr> statements, const std::string& name, Change change) {
+    return std::any_of(statements.begin(), statements.end(),
                        [&](const StmtPtr& s) { return Changes(*s, name, change); });
 }
 
+bool Changes(const frontend::Block& block, const std::string& name, Change change) {
+    return Changes(std::span<const StmtPtr>(block.statements), name, change);
+}
+
+// Whether a statement returns the variable itself (which would then outlive its block).
+bool Returns(const Stmt& s, const std::string& name) {
+    const auto any = [&](const frontend::Block& b) {
+        return std::any_of(b.statements.begin(), b.statements.end(),
+                           [&](const StmtPtr& t) { return Returns(*t, name); });
+    };
+    switch (s.kind) {
+    case StmtKind::Return: {
+        const auto* value = s.As<ReturnStmt>()->value.get();
+        const auto* n = value ? value->As<NameExpr>() : nullptr;
+        return n && n->name == name;
+    }
+    case StmtKind::If: {
+        const auto& i = *s.As<IfStmt>();
+        return any(*i.thenBlock) || (i.elseBranch && Returns(*i.elseBranch, name));
+    }
+    case StmtKind::While:
+        return any(*s.As<WhileStmt>()->body);
+    case StmtKind::For:
+        return any(*s.As<ForStmt>()->body);
+    case StmtKind::Block:
+        return any(*s.As<BlockStmt>()->block);
+    default:
+        return false;
+    }
+}
+
 } // namespace
+
+// var d = P.slice(i, j) is a view of P's slots where P outlives d and the rest of d's block
+// neither assigns P nor returns d: a path tracer's `direct = cam.slice(0, n)`, extended by
+// one vertex, then copies no slot.
+void Emitter::Var(const VarStmt& var, std::span<const StmtPtr> rest, int indent,
+                  std::ostringstream& out) {
+    std::optional<std::string> view;
+    const auto* call = var.value->As<CallExpr>();
+    const auto* member = call ? call->callee->As<MemberExpr>() : nullptr;
+    const auto* base = member ? member->base->As<NameExpr>() : nullptr;
+    if (base && base->name != var.name.name
+        && !std::any_of(rest.begin(), rest.end(),
+                        [&](const StmtPtr& s) { return Returns(*s, var.name.name); })) {
+        view = SliceView(*var.value, rest);
+    }
+    const std::string value = view ? *view : Expression(*var.value);
+    Declare(var.name.name);
+    out << Indent(indent) << "auto " << CppName(var.name.name) << " = " << value << ";\n";
+}
 
 void Emitter::For(const ForStmt& s, int indent, std::ostringstream& out) {
     const std::string pad = Indent(indent);
@@ -519,13 +572,17 @@ void Emitter::For(const ForStmt& s, int indent, std::ostringstream& out) {
     if (!kHeuristics.count(h)) {
         throw Unsupported{call->genericArgs[0].range, "unknown heuristic '" + h + "'"};
     }
+    if (call->arguments.empty() || call->arguments.size() > kMaxCombineCandidates) {
+        throw Unsupported{call->range, "combine takes 1 to " + std::to_string(kMaxCombineCandidates)
+                                           + " candidate paths"};
+    }
     // The candidates live in named locals for as long as the loop looks at them; a slice of a
     // local path that the loop does not assign to is a view of that path's slots.
     out << pad << "{\n";
     std::vector<std::string> names;
     for (const Argument& a : call->arguments) {
         const std::string name = "candidate" + std::to_string(temporaries_++);
-        const std::optional<std::string> view = SliceView(*a.value, *s.body);
+        const std::optional<std::string> view = SliceView(*a.value, s.body->statements);
         // Weights are computed when the body asks for them, from the candidates as they are
         // then: a path the body changes is copied, so that they stay the ones combine was given.
         const auto* variable = a.value->As<NameExpr>();
@@ -547,16 +604,16 @@ void Emitter::For(const ForStmt& s, int indent, std::ostringstream& out) {
     out << pad << "    }\n" << pad << "}\n";
 }
 
-// P.slice(i, j) for a local path P that `body` leaves unassigned, as a view of P's slots:
-// P then outlives the view (declared outside the loop) and keeps the slots it shares
-// (sampled slots never change, and the view falls back to a copy where it would reach
-// others).
-std::optional<std::string> Emitter::SliceView(const Expr& e, const frontend::Block& body) {
+// P.slice(i, j) for a local path P that the statements of the view's scope leave unassigned,
+// as a view of P's slots: P then outlives the view (declared outside its scope) and keeps the
+// slots it shares (sampled slots never change, and the view falls back to a copy where it
+// would reach others).
+std::optional<std::string> Emitter::SliceView(const Expr& e, std::span<const StmtPtr> scope) {
     const auto* call = e.As<CallExpr>();
     const auto* member = call ? call->callee->As<MemberExpr>() : nullptr;
     const auto* base = member ? member->base->As<NameExpr>() : nullptr;
     if (!base || member->member.name != "slice" || call->arguments.size() != 2
-        || !IsLocal(base->name) || Changes(body, base->name, Change::Assigning)) {
+        || !IsLocal(base->name) || Changes(scope, base->name, Change::Assigning)) {
         return std::nullopt;
     }
     return CppName(base->name) + ".SliceView(" + Expression(*call->arguments[0].value) + ", "

@@ -2,6 +2,7 @@
 // stdlib/path/strategies.aeth declares them under.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -10,6 +11,10 @@ namespace aether::codegen {
 enum class RuntimeStrategy { SensorPosition, SensorDirection, BsdfBounce, EmitterDirect };
 
 std::optional<RuntimeStrategy> FindRuntimeStrategy(const std::string& name);
+
+// The most candidate paths one combine<h>(...) takes (runtime/integrator/path.h,
+// kMaxCombineCandidates; a plugin with more does not compile).
+inline constexpr size_t kMaxCombineCandidates = 64;
 // The C++ enumerator, e.g. "aether::rt::StrategyId::BsdfBounce".
 std::string RuntimeStrategyEnumerator(RuntimeStrategy s);
 
