@@ -250,8 +250,9 @@ private:
 // this away.
 inline Path Path::Sliced(int64_t i, int64_t j, bool share) const {
     Path p(*context_);
-    const int begin = static_cast<int>(std::clamp<int64_t>(i, 0, slotCount_));
-    const int end = static_cast<int>(std::clamp<int64_t>(j, begin, slotCount_));
+    // Clamped to [0, slotCount_] so that a constant i = 0 folds away.
+    const int begin = i <= 0 ? 0 : static_cast<int>(std::min<int64_t>(i, slotCount_));
+    const int end = j <= begin ? begin : static_cast<int>(std::min<int64_t>(j, slotCount_));
     p.slotCount_ = end - begin;
     p.vertexCount_ = std::max(0, std::min(end, vertexCount_) - begin);
     p.failed_ = failed_ && end > vertexCount_;
