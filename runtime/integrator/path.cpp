@@ -230,6 +230,7 @@ void Path::Sample() {
         PathNode& node = *arena.Add();
         Slot& slot = OwnSlot(i); // i >= vertexCount_ >= sharedCount_
         node.strategy = slot.strategy;
+        node.pdfPending = false;
         node.delta = false;
         node.hasAlternative = false;
         node.contribution = Rgb(0);
@@ -249,7 +250,7 @@ void Path::Sample() {
 float Path::Pdf() const {
     float pdf = 1;
     for (int k = 0; k < vertexCount_; ++k) {
-        pdf *= NodeAt(k).pdf;
+        pdf *= NodePdf(NodeAt(k));
     }
     return Complete() ? pdf : 0.0f;
 }
@@ -407,11 +408,21 @@ bool Path::SampleBsdfBounce(int i, PathNode& node) {
     // The memoized density is the one StrategyPdf gives at the vertex (the direction from the
     // vertices, not the sampled one the ray left the offset origin in), so that a candidate's
     // own density and another's evaluation of it agree; the throughput keeps the sample's own
-    // weight, which is what makes the estimate unbiased.
-    node.pdf =
-        s->delta ? q * s->pdf : BounceDensityFrom(bsdf, wo, v.shading.ToLocal(w), q, jacobian);
-    if (!(node.pdf > 0)) {
-        return false;
+    // weight, which is what makes the estimate unbiased. It is left pending where the previous
+    // node's memoized wo is the one used here (PendingPdf then repeats this expression); a
+    // pending density that turns out 0 gives its path MIS weight 0 (Combinations), as the
+    // sampling would have failed.
+    if (s->delta) {
+        node.pdf = q * s->pdf;
+    } else if (before.previous == SlotAt(i - 2).node) {
+        node.pdfPending = true;
+        node.rouletteProbability = q;
+        node.jacobian = jacobian;
+    } else {
+        node.pdf = BounceDensityFrom(bsdf, wo, v.shading.ToLocal(w), q, jacobian);
+        if (!(node.pdf > 0)) {
+            return false;
+        }
     }
     node.beta = before.beta * s->weight * (1 / q);
     node.contribution = Contributed(*context_->scene, next, node.beta, node.wo);
@@ -518,6 +529,18 @@ bool Path::SampleEmitterDirect(int i, PathNode& node) {
     return true;
 }
 
+float Path::PendingPdf(const PathNode& node) const {
+    // SampleBsdfBounce's expression, from the same values: the previous node's BSDF and wo,
+    // the direction towards this vertex (-wo, bit for bit), q and the Jacobian it kept.
+    const PathNode& before = *node.previous;
+    const Frame& frame = before.vertex.shading;
+    BsdfScratch scratch;
+    node.pdf = BounceDensityFrom(BsdfAt(before.vertex, scratch), frame.ToLocal(before.wo),
+                                 frame.ToLocal(-node.wo), node.rouletteProbability, node.jacobian);
+    node.pdfPending = false;
+    return node.pdf;
+}
+
 float Path::StrategyPdf(StrategyId strategy, int64_t index) const {
     const int i = static_cast<int>(index);
     return i >= 0 && i < vertexCount_ ? DensityAt(strategy, i) : 0.0f;
@@ -532,7 +555,7 @@ float Path::MemoizedPdf(StrategyId strategy, int64_t index) const {
     // Memos hold only while the vertex follows the one it was sampled after.
     if (i == 0 || node.previous == SlotAt(i - 1).node) {
         if (strategy == node.strategy) {
-            return node.pdf;
+            return NodePdf(node);
         }
         if (node.hasAlternative && strategy == node.alternative) {
             return node.alternativePdf;
@@ -631,9 +654,17 @@ float CandidateWeight(MisHeuristic h, std::span<const Path* const> candidates, i
              differ &= differ - 1) {
             const int k = std::countr_zero(differ);
             // Another strategy samples a Dirac lobe's direction with probability 0.
+            if (path.SlotDelta(k)) {
+                r = 0;
+                break;
+            }
+            // A density of 0 (a bounce's, evaluated late) means this candidate could not have
+            // been sampled: the others take its path.
             const float own = path.SlotPdf(k);
-            r = own > 0 && !path.SlotDelta(k) ? r * (path.MemoizedPdf(other.Strategy(k), k) / own)
-                                              : 0.0f;
+            if (!(own > 0)) {
+                return 0;
+            }
+            r *= path.MemoizedPdf(other.Strategy(k), k) / own;
         }
         ratios[j] = r;
     }

@@ -56,8 +56,11 @@ struct PathNode {
     // vertices' difference, not the ray's direction, so that every density agrees on it).
     Vec3f wo;
     // The strategy's conditional density of the vertex given the ones before it, and whether
-    // it is a Dirac lobe's (pdf then the lobe's discrete probability).
-    float pdf;
+    // it is a Dirac lobe's (pdf then the lobe's discrete probability). A BSDF bounce's is
+    // evaluated when first asked for (pdfPending until then: most bounces take part in no MIS
+    // weight), from the previous node and what sampling kept for it here.
+    mutable float pdf;
+    mutable bool pdfPending;
     bool delta;
     StrategyId strategy;
     // The density another strategy gives the vertex, when sampling it found that on the way
@@ -65,6 +68,10 @@ struct PathNode {
     bool hasAlternative;
     StrategyId alternative;
     float alternativePdf;
+    // A pending bounce density's Russian-roulette probability and Jacobian |cos θ| / d² (from
+    // solid angle at the previous vertex to area here).
+    float rouletteProbability;
+    float jacobian;
     Rgb beta; // throughput up to and including this vertex
     // beta times the radiance the vertex emits towards the one before it: the contribution of
     // a path ending here (0 where the vertex emits nothing or beta is 0).
@@ -177,7 +184,9 @@ public:
     StrategyId Strategy(int64_t i) const { return SlotAt(static_cast<int>(i)).strategy; }
     // The memoized density of sampled vertex i under its own strategy, and whether it is a
     // Dirac lobe's (which no other strategy can sample); 0 and false for a slot not sampled.
-    float SlotPdf(int64_t i) const { return Sampled(i) ? NodeAt(static_cast<int>(i)).pdf : 0.0f; }
+    float SlotPdf(int64_t i) const {
+        return Sampled(i) ? NodePdf(NodeAt(static_cast<int>(i))) : 0.0f;
+    }
     bool SlotDelta(int64_t i) const { return Sampled(i) && NodeAt(static_cast<int>(i)).delta; }
     int64_t SlotCount() const { return slotCount_; }
     // The slots (bit k for slot k) whose strategy differs from the other path's slot k.
@@ -215,6 +224,11 @@ private:
     Vec3f Wo(const PathNode& node, int i) const;
 
     Rgb ContributionWithoutMemo() const;
+    // A sampled node's own density, evaluating a pending one.
+    float NodePdf(const PathNode& node) const {
+        return node.pdfPending ? PendingPdf(node) : node.pdf;
+    }
+    float PendingPdf(const PathNode& node) const;
     bool SampleSlot(int i, PathNode& node);
     bool SampleSensorPosition(int i, PathNode& node);
     bool SampleSensorDirection(int i, PathNode& node);
