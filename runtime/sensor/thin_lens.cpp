@@ -10,10 +10,14 @@ namespace aether::rt {
 ThinLensCamera::ThinLensCamera(const SensorDesc& sensor)
     : pinhole_(sensor), cameraToWorld_(sensor.toWorld), worldToCamera_(sensor.toWorld.Inverse()),
       forward_(Normalize(sensor.toWorld.ApplyVector({0, 0, 1}))),
-      lensFrame_(Frame::FromZ(forward_)), apertureRadius_(sensor.apertureRadius),
-      focusDistance_(sensor.focusDistance), nearClip_(sensor.nearClip), farClip_(sensor.farClip) {}
+      lensFrame_(Frame::FromZ(forward_)), lensCenter_(cameraToWorld_.ApplyPoint({0, 0, 0})),
+      apertureRadius_(sensor.apertureRadius), focusDistance_(sensor.focusDistance),
+      nearClip_(sensor.nearClip), farClip_(sensor.farClip) {}
 
 Vec3f ThinLensCamera::SampleLens(Vec2f u) const {
+    if (apertureRadius_ == 0) {
+        return lensCenter_; // what the transform gives for the disk's centre, kept
+    }
     const Vec2f disk = apertureRadius_ * SampleUniformDiskConcentric(u);
     return cameraToWorld_.ApplyPoint({disk.x, disk.y, 0});
 }

@@ -53,6 +53,7 @@ private:
     Transform cameraToWorld_, worldToCamera_;
     Vec3f forward_;
     Frame lensFrame_;
+    Vec3f lensCenter_;
     float apertureRadius_, focusDistance_, nearClip_, farClip_;
 };
 
