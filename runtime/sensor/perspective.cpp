@@ -67,11 +67,14 @@ std::optional<Vec2f> PerspectiveCamera::RasterPosition(Vec3f p) const {
     return RasterForDirection(p - position_);
 }
 
-Vec3f PerspectiveCamera::DirectionForRaster(Vec2f raster) const {
+Vec3f PerspectiveCamera::CameraDirectionForRaster(Vec2f raster) const {
     const float sx = raster.x / static_cast<float>(width_);
     const float sy = raster.y / static_cast<float>(height_);
-    const Vec3f d{(1 - 2 * sx) * tanHalfX_, (1 - 2 * sy) * tanHalfY_, 1};
-    return Normalize(cameraToWorld_.ApplyVector(d));
+    return {(1 - 2 * sx) * tanHalfX_, (1 - 2 * sy) * tanHalfY_, 1};
+}
+
+Vec3f PerspectiveCamera::DirectionForRaster(Vec2f raster) const {
+    return Normalize(cameraToWorld_.ApplyVector(CameraDirectionForRaster(raster)));
 }
 
 float PerspectiveCamera::Importance(Vec3f dir) const {

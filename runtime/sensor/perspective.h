@@ -27,6 +27,9 @@ public:
     std::optional<Vec2f> RasterForDirection(Vec3f dir) const;
     // Unit world direction of the ray through a raster position.
     Vec3f DirectionForRaster(Vec2f raster) const;
+    // The same direction in camera space, scaled to z = 1 (the point it reaches on the plane at
+    // distance 1).
+    Vec3f CameraDirectionForRaster(Vec2f raster) const;
 
     // Importance We(dir) = 1 / (A cos³θ) inside the frustum, 0 outside, where A is the film's
     // area on the plane at distance 1: with it ∫ We dω over the frustum is 1, so a light

@@ -23,13 +23,17 @@ Vec3f ThinLensCamera::SampleLens(Vec2f u) const {
 }
 
 CameraRay ThinLensCamera::GenerateRay(Vec2f raster, Vec2f uLens) const {
+    // The pinhole direction has z = 1 in camera space, so scaling it by the focus distance
+    // lands on the focal plane; a pinhole's ray leaves the lens centre along it.
+    const Vec3f pinhole = pinhole_.CameraDirectionForRaster(raster);
+    if (apertureRadius_ == 0) {
+        const Vec3f d = Normalize(pinhole);
+        return {lensCenter_, Normalize(cameraToWorld_.ApplyVector(d)), nearClip_ / d.z,
+                farClip_ / d.z};
+    }
     const Vec2f disk = apertureRadius_ * SampleUniformDiskConcentric(uLens);
     const Vec3f lens{disk.x, disk.y, 0};
-    // The pinhole direction has unit z in camera space, so scaling it by the focus distance
-    // lands on the focal plane.
-    const Vec3f pinhole = worldToCamera_.ApplyVector(pinhole_.DirectionForRaster(raster));
-    const Vec3f focus = pinhole * (focusDistance_ / pinhole.z);
-    const Vec3f d = Normalize(focus - lens);
+    const Vec3f d = Normalize(pinhole * focusDistance_ - lens);
     return {cameraToWorld_.ApplyPoint(lens), Normalize(cameraToWorld_.ApplyVector(d)),
             nearClip_ / d.z, farClip_ / d.z};
 }
