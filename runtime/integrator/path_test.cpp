@@ -249,6 +249,25 @@ TEST_CASE("a camera path's memoized densities are its strategies' densities",
     CHECK(compared > 2000 * 6);
 }
 
+// A bounce's density is evaluated when first asked for, from the vertices it was sampled
+// after: asked for first through a slice that begins later (whose own predecessors differ), it
+// is still the camera path's density there, which the camera path then reads.
+TEST_CASE("a bounce density evaluated first through a later slice is the path's own",
+          "[integrator][path]") {
+    Setup s(Box("0.7"));
+    int compared = 0;
+    s.ForEach(500, 5, [&](const Path& cam) {
+        const Path later = cam.Slice(1, cam.Size());
+        for (int64_t k = 1; k < later.Size(); ++k) {
+            const float throughSlice = later.SlotPdf(k);
+            CHECK(throughSlice == cam.SlotPdf(k + 1));
+            CHECK(throughSlice == cam.StrategyPdf(cam.Strategy(k + 1), k + 1));
+            ++compared;
+        }
+    });
+    CHECK(compared > 500);
+}
+
 TEST_CASE("the camera's two slots have density 1", "[integrator][path]") {
     Setup s(Box("0.7"));
     s.Start(3);
