@@ -24,7 +24,7 @@ struct Unsupported {
 };
 
 struct Scope {
-    std::set<std::string> names;
+    std::map<std::string, std::string> names; // the language's name -> the C++ one
 };
 
 class Emitter {
@@ -37,15 +37,33 @@ public:
 
 private:
     // ------------------------------------------------------------------ names and scopes
-    void Declare(const std::string& name) { scopes_.back().names.insert(name); }
-    bool IsLocal(const std::string& name) const {
+    // Declares a local in the innermost scope and returns its C++ name: one that is already
+    // visible (a name that shadows an outer one) gets a suffix, since `auto x = x.f();` in
+    // C++ would read the x it declares.
+    std::string Declare(const std::string& name) {
+        const auto visible = [&](const std::string& cpp) {
+            return std::any_of(scopes_.begin(), scopes_.end(), [&](const Scope& scope) {
+                return std::any_of(scope.names.begin(), scope.names.end(),
+                                   [&](const auto& entry) { return entry.second == cpp; });
+            });
+        };
+        std::string cpp = CppName(name);
+        while (visible(cpp)) {
+            cpp = CppName(name) + "_" + std::to_string(temporaries_++);
+        }
+        scopes_.back().names[name] = cpp;
+        return cpp;
+    }
+    // The C++ name of a visible local, null when the name is not one.
+    const std::string* LocalName(const std::string& name) const {
         for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
-            if (it->names.count(name)) {
-                return true;
+            if (const auto found = it->names.find(name); found != it->names.end()) {
+                return &found->second;
             }
         }
-        return false;
+        return nullptr;
     }
+    bool IsLocal(const std::string& name) const { return LocalName(name) != nullptr; }
     bool IsParameter(const std::string& name) const {
         for (const Parameter& p : integrator_.parameters) {
             if (p.name.name == name) {
@@ -135,8 +153,8 @@ std::string Emitter::Expression(const Expr& e) {
         return e.As<BoolLiteralExpr>()->value ? "true" : "false";
     case ExprKind::Name: {
         const auto& name = *e.As<NameExpr>();
-        if (IsLocal(name.name)) {
-            return CppName(name.name);
+        if (const std::string* local = LocalName(name.name)) {
+            return *local;
         }
         if (IsParameter(name.name)) {
             return "params." + CppName(name.name);
@@ -372,8 +390,7 @@ void Emitter::Statement(const Stmt& s, int indent, std::ostringstream& out) {
             throw Unsupported{let.range, "tuple bindings are not translated in integrators yet"};
         }
         const std::string value = Expression(*let.value);
-        Declare(let.binding.name->name);
-        out << pad << "const auto " << CppName(let.binding.name->name) << " = " << value << ";\n";
+        out << pad << "const auto " << Declare(let.binding.name->name) << " = " << value << ";\n";
         return;
     }
     case StmtKind::Var:
@@ -530,31 +547,23 @@ bool Returns(const Stmt& s, const std::string& name) {
 // one vertex, then copies no slot.
 void Emitter::Var(const VarStmt& var, std::span<const StmtPtr> rest, int indent,
                   std::ostringstream& out) {
-    std::optional<std::string> view;
-    const auto* call = var.value->As<CallExpr>();
-    const auto* member = call ? call->callee->As<MemberExpr>() : nullptr;
-    const auto* base = member ? member->base->As<NameExpr>() : nullptr;
-    if (base && base->name != var.name.name
-        && !std::any_of(rest.begin(), rest.end(),
-                        [&](const StmtPtr& s) { return Returns(*s, var.name.name); })) {
-        view = SliceView(*var.value, rest);
-    }
+    const bool returned = std::any_of(rest.begin(), rest.end(),
+                                      [&](const StmtPtr& s) { return Returns(*s, var.name.name); });
+    const std::optional<std::string> view = returned ? std::nullopt : SliceView(*var.value, rest);
     const std::string value = view ? *view : Expression(*var.value);
-    Declare(var.name.name);
-    out << Indent(indent) << "auto " << CppName(var.name.name) << " = " << value << ";\n";
+    out << Indent(indent) << "auto " << Declare(var.name.name) << " = " << value << ";\n";
 }
 
 void Emitter::For(const ForStmt& s, int indent, std::ostringstream& out) {
     const std::string pad = Indent(indent);
-    const std::string var = CppName(s.variable.name);
     if (s.end) {
-        // The bounds are evaluated once, before the first iteration.
+        // The bounds are evaluated once, before the first iteration (in the enclosing scope).
         const std::string end = "end" + std::to_string(temporaries_++);
-        out << pad << "for (int64_t " << var << " = " << Expression(*s.begin) << ", " << end
-            << " = " << Expression(*s.end) << "; " << var << " < " << end << "; ++" << var
-            << ") {\n";
+        const std::string begin = Expression(*s.begin), last = Expression(*s.end);
         scopes_.emplace_back();
-        Declare(s.variable.name);
+        const std::string var = Declare(s.variable.name);
+        out << pad << "for (int64_t " << var << " = " << begin << ", " << end << " = " << last
+            << "; " << var << " < " << end << "; ++" << var << ") {\n";
         Body(*s.body, indent + 1, out);
         scopes_.pop_back();
         out << pad << "}\n";
@@ -591,14 +600,14 @@ void Emitter::For(const ForStmt& s, int indent, std::ostringstream& out) {
             << (view ? *view : Expression(*a.value)) << ";\n";
         names.push_back("&" + name);
     }
+    scopes_.emplace_back();
+    const std::string var = Declare(s.variable.name);
     out << pad << "    for (const aether::rt::Combination& " << var
         << " : aether::rt::Combinations(aether::rt::MisHeuristic::" << kHeuristics.at(h) << ", {";
     for (size_t i = 0; i < names.size(); ++i) {
         out << (i ? ", " : "") << names[i];
     }
     out << "})) {\n";
-    scopes_.emplace_back();
-    Declare(s.variable.name);
     Body(*s.body, indent + 2, out);
     scopes_.pop_back();
     out << pad << "    }\n" << pad << "}\n";
@@ -616,7 +625,7 @@ std::optional<std::string> Emitter::SliceView(const Expr& e, std::span<const Stm
         || !IsLocal(base->name) || Changes(scope, base->name, Change::Assigning)) {
         return std::nullopt;
     }
-    return CppName(base->name) + ".SliceView(" + Expression(*call->arguments[0].value) + ", "
+    return *LocalName(base->name) + ".SliceView(" + Expression(*call->arguments[0].value) + ", "
            + Expression(*call->arguments[1].value) + ")";
 }
 
@@ -644,8 +653,7 @@ std::string Emitter::Function(const FunctionItem& f, bool isPixel) {
     for (const Parameter& p : f.signature.parameters) {
         const std::string t = TypeName(p.type.get(), p.range);
         out << ", " << (t == "aether::rt::Path" ? "const aether::rt::Path&" : t) << " "
-            << CppName(p.name.name);
-        Declare(p.name.name);
+            << Declare(p.name.name);
     }
     out << ") {\n";
     Body(*f.body, 1, out);
