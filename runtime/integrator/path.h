@@ -270,7 +270,8 @@ inline Path Path::Sliced(int64_t i, int64_t j, bool share) const {
     p.slotCount_ = end - begin;
     p.vertexCount_ = std::max(0, std::min(end, vertexCount_) - begin);
     p.failed_ = failed_ && end > vertexCount_;
-    const uint64_t kept = p.slotCount_ == 64 ? ~uint64_t{0} : (uint64_t{1} << p.slotCount_) - 1;
+    const uint64_t kept =
+        p.slotCount_ == kCapacity ? ~uint64_t{0} : (uint64_t{1} << p.slotCount_) - 1;
     for (size_t s = 0; s < strategySlots_.size(); ++s) {
         p.strategySlots_[s] = (strategySlots_[s] >> begin) & kept;
     }
