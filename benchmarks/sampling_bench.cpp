@@ -1,7 +1,9 @@
 // Generated strategies (aethc compile of the standard library, f32) against the same closed
 // forms written by hand (hand_written_sampling.cpp): one Sample and one PDF at the sampled
 // point per iteration, over a fixed table of uniform samples. Report "generated / hand-written"
-// time per pair for each strategy.
+// time per pair for each strategy. The generated PDF is 0 wherever the strategy cannot
+// produce the point; PDFOnSupport has the contract the hand-written densities have (the caller
+// vouches for the point), so each strategy is measured with both.
 #include "environment.h"
 #include "hand_written_sampling.h"
 #include "hemisphere.h"
@@ -56,6 +58,12 @@ void BM_CosineHemisphere_Generated(benchmark::State& s) {
         return r.pdf + gen::CosineHemispherePDF(r.x);
     });
 }
+void BM_CosineHemisphere_GeneratedOnSupport(benchmark::State& s) {
+    Run(s, [](Vec2f u) {
+        const auto r = gen::SampleCosineHemisphere(u);
+        return r.pdf + gen::CosineHemispherePDFOnSupport(r.x);
+    });
+}
 void BM_CosineHemisphere_HandWritten(benchmark::State& s) {
     Run(s, [](Vec2f u) {
         const auto r = hand::SampleCosineHemisphere(u);
@@ -66,6 +74,12 @@ void BM_UniformTriangle_Generated(benchmark::State& s) {
     Run(s, [](Vec2f u) {
         const auto r = gen::SampleUniformTriangle(u, kP0, kP1, kP2);
         return r.pdf + gen::UniformTrianglePDF(r.x, kP0, kP1, kP2);
+    });
+}
+void BM_UniformTriangle_GeneratedOnSupport(benchmark::State& s) {
+    Run(s, [](Vec2f u) {
+        const auto r = gen::SampleUniformTriangle(u, kP0, kP1, kP2);
+        return r.pdf + gen::UniformTrianglePDFOnSupport(r.x, kP0, kP1, kP2);
     });
 }
 void BM_UniformTriangle_HandWritten(benchmark::State& s) {
@@ -86,6 +100,12 @@ void BM_BeckmannNormal_Generated(benchmark::State& s) {
         return r.pdf + gen::BeckmannNormalPDF(r.x, kAlpha);
     });
 }
+void BM_BeckmannNormal_GeneratedOnSupport(benchmark::State& s) {
+    Run(s, [](Vec2f u) {
+        const auto r = gen::SampleBeckmannNormal(u, kAlpha);
+        return r.pdf + gen::BeckmannNormalPDFOnSupport(r.x, kAlpha);
+    });
+}
 void BM_BeckmannNormal_HandWritten(benchmark::State& s) {
     Run(s, [](Vec2f u) {
         const auto r = hand::SampleBeckmannNormal(u, kAlpha);
@@ -96,6 +116,12 @@ void BM_GGXNormal_Generated(benchmark::State& s) {
     Run(s, [](Vec2f u) {
         const auto r = gen::SampleGgxNormal(u, kAlpha);
         return r.pdf + gen::GgxNormalPDF(r.x, kAlpha);
+    });
+}
+void BM_GGXNormal_GeneratedOnSupport(benchmark::State& s) {
+    Run(s, [](Vec2f u) {
+        const auto r = gen::SampleGgxNormal(u, kAlpha);
+        return r.pdf + gen::GgxNormalPDFOnSupport(r.x, kAlpha);
     });
 }
 void BM_GGXNormal_HandWritten(benchmark::State& s) {
@@ -129,6 +155,13 @@ void BM_Environment_Generated(benchmark::State& s) {
         return r.pdf + gen::EnvironmentDirectionPDF(r.x, table);
     });
 }
+void BM_Environment_GeneratedOnSupport(benchmark::State& s) {
+    const auto& table = Environment();
+    Run(s, [&](Vec2f u) {
+        const auto r = gen::SampleEnvironmentDirection(u, table);
+        return r.pdf + gen::EnvironmentDirectionPDFOnSupport(r.x, table);
+    });
+}
 void BM_Environment_HandWritten(benchmark::State& s) {
     const auto& table = Environment();
     Run(s, [&](Vec2f u) {
@@ -140,13 +173,18 @@ void BM_Environment_HandWritten(benchmark::State& s) {
 } // namespace
 
 BENCHMARK(BM_CosineHemisphere_Generated);
+BENCHMARK(BM_CosineHemisphere_GeneratedOnSupport);
 BENCHMARK(BM_CosineHemisphere_HandWritten);
 BENCHMARK(BM_UniformTriangle_Generated);
+BENCHMARK(BM_UniformTriangle_GeneratedOnSupport);
 BENCHMARK(BM_UniformTriangle_HandWritten);
 BENCHMARK(BM_UniformTriangle_HandWrittenChecked);
 BENCHMARK(BM_BeckmannNormal_Generated);
+BENCHMARK(BM_BeckmannNormal_GeneratedOnSupport);
 BENCHMARK(BM_BeckmannNormal_HandWritten);
 BENCHMARK(BM_GGXNormal_Generated);
+BENCHMARK(BM_GGXNormal_GeneratedOnSupport);
 BENCHMARK(BM_GGXNormal_HandWritten);
 BENCHMARK(BM_Environment_Generated);
+BENCHMARK(BM_Environment_GeneratedOnSupport);
 BENCHMARK(BM_Environment_HandWritten);

@@ -342,7 +342,7 @@ Result<PdfForm> DerivePdf(Expr output, Expr point, const GuardTolerance& toleran
 PdfForm AssemblePdf(Expr output, Expr point, const Density& density, const Inverse& inverse,
                     const GuardTolerance& tolerance, Expr accepted) {
     Context& ctx = output->context();
-    PdfForm form{Expr(), density, inverse, {}, {}};
+    PdfForm form{Expr(), density, inverse, {}, {}, Expr()};
     std::vector<Expr> terms;
     const bool sole = inverse.preimages.size() == 1;
     std::unordered_map<const Node*, bool> mentionsPoint;
@@ -384,6 +384,13 @@ PdfForm AssemblePdf(Expr output, Expr point, const Density& density, const Inver
     const auto forDirections = [&](Expr e) { return direction ? nearUnit.Of(e) : e; };
     form.pdf =
         RewriteForAccuracy(terms.empty() ? ctx.Literal(0) : forDirections(Simplify(Add(terms))));
+    if (!form.densities.empty()
+        && std::all_of(form.densities.begin(), form.densities.end(),
+                       [&](Expr d) { return d == form.densities.front(); })) {
+        const Expr value = form.densities.front();
+        form.commonDensity = RewriteForAccuracy(
+            forDirections(Simplify(Select(WhereDefined(value, inPoint), value, ctx.Literal(0)))));
+    }
     const Expr atSample =
         accepted ? Simplify(Select(accepted, density.atSample, ctx.Literal(0))) : density.atSample;
     const Expr defined = WhereDefined(atSample, [](Expr e) { return e->uniformMask() != 0; });

@@ -21,6 +21,11 @@ struct PdfForm {
     // guards.
     std::vector<Expr> densities;
     std::vector<Expr> guards;
+    // The density every preimage has (0 where it is undefined), or null where they differ. At
+    // a point of the image that has one preimage (a sole candidate, or any point of a
+    // one-to-one map) it is the pdf, without the guard: for a point known to lie in the image
+    // (a sample, or a point found on the support otherwise, as a hit on the light sampled).
+    Expr commonDensity;
 };
 
 // The relative tolerance of the forward guard's round trip, by the precision the pdf will be

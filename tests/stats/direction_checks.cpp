@@ -2,6 +2,7 @@
 
 #include "dump.h"
 #include "format.h"
+#include "on_support_check.h"
 #include "rng.h"
 
 #include <algorithm>
@@ -362,6 +363,12 @@ CheckResult CheckFinite(const DirectionStrategy& strategy, const DirectionCheckO
     return r;
 }
 
+CheckResult CheckPdfOnSupport(const DirectionStrategy& strategy,
+                              const DirectionCheckOptions& options) {
+    return detail::CompareOnSupport(strategy, options.samplePdfTolerance, options.seed + 6,
+                                    [](const DirectionSample& s) { return s.x; });
+}
+
 CheckResult CheckClosedForm(const DirectionStrategy& strategy,
                             const std::function<double(Vec3d)>& closedForm,
                             const DirectionCheckOptions& options, double tolerance) {
@@ -401,9 +408,13 @@ CheckResult CheckClosedForm(const DirectionStrategy& strategy,
 
 std::vector<CheckResult> RunDirectionChecks(const DirectionStrategy& strategy,
                                             const DirectionCheckOptions& options) {
-    return {ChiSquareTest(strategy, options),  CheckNormalization(strategy, options),
-            CheckSamplePDF(strategy, options), CheckInverse(strategy, options),
-            CheckSupport(strategy, options),   CheckFinite(strategy, options)};
+    std::vector<CheckResult> results = {
+        ChiSquareTest(strategy, options),  CheckNormalization(strategy, options),
+        CheckSamplePDF(strategy, options), CheckInverse(strategy, options),
+        CheckSupport(strategy, options),   CheckFinite(strategy, options)};
+    if (strategy.pdfOnSupport)
+        results.push_back(CheckPdfOnSupport(strategy, options));
+    return results;
 }
 
 } // namespace aether::stats

@@ -65,6 +65,10 @@ CheckResult CheckInverse(const DirectionStrategy& strategy, const DirectionCheck
 CheckResult CheckSupport(const DirectionStrategy& strategy, const DirectionCheckOptions& options);
 // T10: finite samples and densities at the corners of the unit square and grazing directions.
 CheckResult CheckFinite(const DirectionStrategy& strategy, const DirectionCheckOptions& options);
+// The density on the support (no membership test) equals pdf at the strategy's samples and
+// is finite at those from the corners of the unit square.
+CheckResult CheckPdfOnSupport(const DirectionStrategy& strategy,
+                              const DirectionCheckOptions& options);
 // pdf against a closed form, relative error < tolerance, at uniform points and at samples.
 CheckResult CheckClosedForm(const DirectionStrategy& strategy,
                             const std::function<double(Vec3d)>& closedForm,

@@ -5,7 +5,9 @@
 #include "strategy_under_test.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 namespace aether::stats::generated {
@@ -26,8 +28,10 @@ Vec2d ToDouble2(const V& v) {
 
 // `sample(u)`, `pdf(x)` and `invert(x, u*)` call the generated functions with the strategy's
 // parameters bound; Float is the generated code's scalar type, V2/V3 its vectors.
-template <class Float, class V2, class V3, class Sample, class Pdf, class Invert>
-DirectionStrategy Direction(std::string name, Sample sample, Pdf pdf, Invert invert) {
+template <class Float, class V2, class V3, class Sample, class Pdf, class Invert,
+          class PdfOnSupport = std::nullptr_t>
+DirectionStrategy Direction(std::string name, Sample sample, Pdf pdf, Invert invert,
+                            PdfOnSupport onSupport = nullptr) {
     DirectionStrategy s;
     s.name = std::move(name);
     s.sample = [sample](Vec2d u) -> std::optional<DirectionSample> {
@@ -35,6 +39,10 @@ DirectionStrategy Direction(std::string name, Sample sample, Pdf pdf, Invert inv
         return DirectionSample{ToDouble3(r.x), double(r.pdf)};
     };
     s.pdf = [pdf](Vec3d x) { return double(pdf(V3{Float(x.x), Float(x.y), Float(x.z)})); };
+    if constexpr (!std::is_null_pointer_v<PdfOnSupport>)
+        s.pdfOnSupport = [onSupport](Vec3d x) {
+            return double(onSupport(V3{Float(x.x), Float(x.y), Float(x.z)}));
+        };
     s.invert = [invert](Vec3d x, Vec2d* u) {
         V2 preimages[kPreimageCapacity];
         const int n = invert(V3{Float(x.x), Float(x.y), Float(x.z)}, preimages);
@@ -46,8 +54,10 @@ DirectionStrategy Direction(std::string name, Sample sample, Pdf pdf, Invert inv
     return s;
 }
 
-template <class Float, class V2, class Sample, class Pdf, class Invert>
-PlanarStrategy Planar(std::string name, Sample sample, Pdf pdf, Invert invert) {
+template <class Float, class V2, class Sample, class Pdf, class Invert,
+          class PdfOnSupport = std::nullptr_t>
+PlanarStrategy Planar(std::string name, Sample sample, Pdf pdf, Invert invert,
+                      PdfOnSupport onSupport = nullptr) {
     PlanarStrategy s;
     s.name = std::move(name);
     s.sample = [sample](Vec2d u) -> std::optional<PlanarSample> {
@@ -55,6 +65,10 @@ PlanarStrategy Planar(std::string name, Sample sample, Pdf pdf, Invert invert) {
         return PlanarSample{ToDouble2(r.x), double(r.pdf)};
     };
     s.pdf = [pdf](Vec2d p) { return double(pdf(V2{Float(p.x), Float(p.y)})); };
+    if constexpr (!std::is_null_pointer_v<PdfOnSupport>)
+        s.pdfOnSupport = [onSupport](Vec2d p) {
+            return double(onSupport(V2{Float(p.x), Float(p.y)}));
+        };
     s.invert = [invert](Vec2d p, Vec2d* u) {
         V2 preimages[kPreimageCapacity];
         const int n = invert(V2{Float(p.x), Float(p.y)}, preimages);
@@ -66,8 +80,10 @@ PlanarStrategy Planar(std::string name, Sample sample, Pdf pdf, Invert invert) {
     return s;
 }
 
-template <class Float, class V2, class V3, class Sample, class Pdf, class Invert>
-AreaStrategy Area(std::string name, Sample sample, Pdf pdf, Invert invert) {
+template <class Float, class V2, class V3, class Sample, class Pdf, class Invert,
+          class PdfOnSupport = std::nullptr_t>
+AreaStrategy Area(std::string name, Sample sample, Pdf pdf, Invert invert,
+                  PdfOnSupport onSupport = nullptr) {
     AreaStrategy s;
     s.name = std::move(name);
     s.sample = [sample](Vec2d u) -> std::optional<AreaSample> {
@@ -75,6 +91,10 @@ AreaStrategy Area(std::string name, Sample sample, Pdf pdf, Invert invert) {
         return AreaSample{ToDouble3(r.x), double(r.pdf)};
     };
     s.pdf = [pdf](Vec3d p) { return double(pdf(V3{Float(p.x), Float(p.y), Float(p.z)})); };
+    if constexpr (!std::is_null_pointer_v<PdfOnSupport>)
+        s.pdfOnSupport = [onSupport](Vec3d p) {
+            return double(onSupport(V3{Float(p.x), Float(p.y), Float(p.z)}));
+        };
     s.invert = [invert](Vec3d p, Vec2d* u) {
         V2 preimages[kPreimageCapacity];
         const int n = invert(V3{Float(p.x), Float(p.y), Float(p.z)}, preimages);
@@ -100,6 +120,8 @@ inline DirectionStrategy SphereInDirections(const AreaStrategy& strategy, Vec3d 
         return DirectionSample{(1 / radius) * (a->p - center), a->pdf * r2};
     };
     s.pdf = [=](Vec3d d) { return strategy.pdf(center + radius * d) * r2; };
+    if (strategy.pdfOnSupport)
+        s.pdfOnSupport = [=](Vec3d d) { return strategy.pdfOnSupport(center + radius * d) * r2; };
     if (strategy.invert)
         s.invert = [=](Vec3d d, Vec2d* u) { return strategy.invert(center + radius * d, u); };
     return s;
@@ -116,6 +138,8 @@ inline PlanarStrategy InPlaneZ0(const AreaStrategy& strategy) {
         return PlanarSample{{a->p.x, a->p.y}, a->pdf};
     };
     s.pdf = [=](Vec2d p) { return strategy.pdf({p.x, p.y, 0}); };
+    if (strategy.pdfOnSupport)
+        s.pdfOnSupport = [=](Vec2d p) { return strategy.pdfOnSupport({p.x, p.y, 0}); };
     if (strategy.invert)
         s.invert = [=](Vec2d p, Vec2d* u) { return strategy.invert({p.x, p.y, 0}, u); };
     return s;

@@ -123,8 +123,13 @@ void RequireRoundTrip(Sample sample, Invert invert, Read read, uint64_t seed) {
     }
 }
 
-void RequireChecks(const DirectionStrategy& s, const DirectionCheckOptions& o,
+// `onSupport`: the generated PDFOnSupport, checked against the PDF at the samples.
+template <class OnSupport>
+void RequireChecks(DirectionStrategy s, OnSupport onSupport, const DirectionCheckOptions& o,
                    const std::function<double(Vec3d)>& closedForm) {
+    s.pdfOnSupport = [onSupport](Vec3d x) {
+        return double(onSupport(c::Vec3{c::Float(x.x), c::Float(x.y), c::Float(x.z)}));
+    };
     for (const CheckResult& r : RunDirectionChecks(s, o))
         AETHER_CHECK_PASSES(r);
     AETHER_CHECK_PASSES(CheckClosedForm(s, closedForm, o));
@@ -144,8 +149,10 @@ TEST_CASE("generated mixture of diffuse and glossy lobes") {
         return (1 - double(specular)) * reference::Cosine(x)
                + double(specular) * reference::Phong(x, double(n));
     };
-    RequireChecks(WithChoices("DiffuseOrGlossy", sample, pdf, spread, 201),
-                  ChoiceOptions(201, Upper), closed);
+    RequireChecks(
+        WithChoices("DiffuseOrGlossy", sample, pdf, spread, 201),
+        [=](c::Vec3 x) { return c::DiffuseOrGlossyPDFOnSupport(x, specular, n); },
+        ChoiceOptions(201, Upper), closed);
     RequireRoundTrip<c::Vec3, 3>(
         sample, [=](c::Vec3 x, c::Vec3* u) { return c::InvertDiffuseOrGlossy(x, specular, n, u); },
         [](c::Vec3) { return 0b110; }, 202);
@@ -163,8 +170,10 @@ TEST_CASE("generated choice between disjoint hemispheres") {
         return double(front) * reference::Cosine(x)
                + (1 - double(front)) * reference::Cosine({x.x, x.y, -x.z});
     };
-    RequireChecks(WithChoices("TwoSidedCosine", sample, pdf, spread, 203), ChoiceOptions(203),
-                  closed);
+    RequireChecks(
+        WithChoices("TwoSidedCosine", sample, pdf, spread, 203),
+        [=](c::Vec3 x) { return c::TwoSidedCosinePDFOnSupport(x, front); }, ChoiceOptions(203),
+        closed);
     RequireRoundTrip<c::Vec3, 3>(
         sample, [=](c::Vec3 x, c::Vec3* u) { return c::InvertTwoSidedCosine(x, front, u); },
         [](c::Vec3) { return 0b011; }, 204);
@@ -185,7 +194,9 @@ TEST_CASE("generated nested choices") {
         return reference::UniformSphere(x) / 3 + reference::Cosine(x) / 3
                + reference::Phong(x, m) / 12 + reference::Phong(x, 2 * m) / 4;
     };
-    RequireChecks(WithChoices("Nested", sample, pdf, spread, 205), ChoiceOptions(205), closed);
+    RequireChecks(
+        WithChoices("Nested", sample, pdf, spread, 205),
+        [=](c::Vec3 x) { return c::NestedPDFOnSupport(x, n); }, ChoiceOptions(205), closed);
     RequireRoundTrip<c::Vec4, 4>(
         sample, [=](c::Vec3 x, c::Vec4* u) { return c::InvertNested(x, n, u); },
         // Items 0 and 1 (u0 < 2/3) read dimensions 1 and 2, item 2 dimensions 2 and 3.

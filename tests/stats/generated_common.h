@@ -18,12 +18,13 @@ namespace aether::stats::generated {
 namespace g = aeth::generated;
 inline constexpr bool kDouble = std::is_same_v<g::Float, double>;
 
-// The generated Sample/PDF/Invert of strategy NAME, its parameters (after u or x) bound by
-// the lambdas' captures.
+// The generated Sample/PDF/Invert/PDFOnSupport of strategy NAME, its parameters (after u or
+// x) bound by the lambdas' captures.
 #define AETHER_BIND(NS, NAME, ...)                                                                 \
     [=](NS::Vec2 u) { return NS::Sample##NAME(u __VA_OPT__(, ) __VA_ARGS__); },                    \
         [=](auto x) { return NS::NAME##PDF(x __VA_OPT__(, ) __VA_ARGS__); },                       \
-        [=](auto x, NS::Vec2* u) { return NS::Invert##NAME(x, __VA_ARGS__ __VA_OPT__(, ) u); }
+        [=](auto x, NS::Vec2* u) { return NS::Invert##NAME(x, __VA_ARGS__ __VA_OPT__(, ) u); },    \
+        [=](auto x) { return NS::NAME##PDFOnSupport(x __VA_OPT__(, ) __VA_ARGS__); }
 
 // One strategy as the harness's direction, planar or area strategy.
 #define AETHER_DIRECTION(NS, NAME, ...)                                                            \

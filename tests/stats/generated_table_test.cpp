@@ -84,7 +84,8 @@ TEST_CASE("generated environment-map directions") {
     const DirectionStrategy s = Direction<e::Float, e::Vec2, e::Vec3>(
         "EnvironmentDirection", [t](e::Vec2 u) { return e::SampleEnvironmentDirection(u, *t); },
         [t](e::Vec3 x) { return e::EnvironmentDirectionPDF(x, *t); },
-        [t](e::Vec3 x, e::Vec2* u) { return e::InvertEnvironmentDirection(x, *t, u); });
+        [t](e::Vec3 x, e::Vec2* u) { return e::InvertEnvironmentDirection(x, *t, u); },
+        [t](e::Vec3 x) { return e::EnvironmentDirectionPDFOnSupport(x, *t); });
     for (const CheckResult& r : RunDirectionChecks(s, o))
         AETHER_CHECK_PASSES(r);
     AETHER_CHECK_PASSES(CheckClosedForm(s, [total](Vec3d d) { return ClosedForm(d, total); }, o));
@@ -116,6 +117,7 @@ TEST_CASE("generated point through a 1D table") {
         REQUIRE(closed(x, y) > 0);
         REQUIRE(double(s.pdf) == Approx(closed(x, y)).epsilon(1e-6));
         REQUIRE(double(e::TableRowPDF(s.x, table)) == double(s.pdf));
+        REQUIRE(double(e::TableRowPDFOnSupport(s.x, table)) == double(s.pdf));
         counts[std::size_t(std::min(int(x * 10), 9))] += 1;
         const double cell = x * 10 - std::floor(x * 10);
         if (k % 100 == 0 && cell > 1e-3 && cell < 1 - 1e-3) {

@@ -53,7 +53,8 @@ TEST_CASE("generated uniform disk") {
     PlanarStrategy s = Planar<g::Float, g::Vec2>(
         "UniformDisk", [](g::Vec2 u) { return g::SampleUniformDisk(u); },
         [](g::Vec2 p) { return g::UniformDiskPDF(p); },
-        [](g::Vec2 p, g::Vec2* u) { return g::InvertUniformDisk(p, u); });
+        [](g::Vec2 p, g::Vec2* u) { return g::InvertUniformDisk(p, u); },
+        [](g::Vec2 p) { return g::UniformDiskPDFOnSupport(p); });
     for (const CheckResult& r : RunPlanarChecks(s, UnitDiskRegion(), o))
         AETHER_CHECK_PASSES(r);
     AETHER_CHECK_PASSES(CheckClosedForm(s, UnitDiskRegion(), closed, o));
@@ -69,7 +70,8 @@ TEST_CASE("generated uniform triangle") {
     AreaStrategy t = Area<g::Float, g::Vec2, g::Vec3>(
         "UniformTriangle", [=](g::Vec2 u) { return g::SampleUniformTriangle(u, a0, a1, a2); },
         [=](g::Vec3 p) { return g::UniformTrianglePDF(p, a0, a1, a2); },
-        [=](g::Vec3 p, g::Vec2* u) { return g::InvertUniformTriangle(p, a0, a1, a2, u); });
+        [=](g::Vec3 p, g::Vec2* u) { return g::InvertUniformTriangle(p, a0, a1, a2, u); },
+        [=](g::Vec3 p) { return g::UniformTrianglePDFOnSupport(p, a0, a1, a2); });
     PlanarCheckOptions o = kDouble ? PlanarDoublePrecision() : PlanarCheckOptions{};
     o.seed = 113;
     if (!kDouble) {

@@ -136,3 +136,20 @@ TEST_CASE("a density different from its closed form is rejected") {
     AETHER_REQUIRE_REJECTS(
         CheckClosedForm(CosineHemisphere(), reference::UniformHemisphere, Hemispherical()));
 }
+
+TEST_CASE("a density on the support that differs from the pdf is rejected") {
+    DirectionStrategy s = CosineHemisphere();
+    s.name = "cosine hemisphere, on the support pdf * (1 + 1e-4)";
+    s.pdfOnSupport = s.pdf;
+    AETHER_REQUIRE_PASSES(CheckPdfOnSupport(s, Hemispherical()));
+    // 1e-4 is ten times the float tolerance and 10^5 times the double one in force here.
+    s.pdfOnSupport = [pdf = s.pdf](Vec3d x) { return (1 + 1e-4) * pdf(x); };
+    AETHER_REQUIRE_REJECTS(CheckPdfOnSupport(s, Hemispherical()));
+    // Without the membership test it may be anything off the support, but not NaN on it.
+    s.pdfOnSupport = [pdf = s.pdf](Vec3d x) { return x.z > 0.99 ? std::nan("") : pdf(x); };
+    AETHER_REQUIRE_REJECTS(CheckPdfOnSupport(s, Hemispherical()));
+
+    PlanarStrategy disk = UniformDisk();
+    disk.pdfOnSupport = [pdf = disk.pdf](Vec2d p) { return 0.5 * pdf(p); };
+    AETHER_REQUIRE_REJECTS(CheckPdfOnSupport(disk, PlanarDoublePrecision()));
+}

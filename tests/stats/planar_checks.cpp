@@ -2,6 +2,7 @@
 
 #include "dump.h"
 #include "format.h"
+#include "on_support_check.h"
 #include "rng.h"
 
 #include <algorithm>
@@ -110,6 +111,8 @@ PlanarStrategy TriangleInBarycentrics(const AreaStrategy& strategy, Vec3d v0, Ve
     s.pdf = [=](Vec2d b) { return strategy.pdf(toPoint(b)) * jacobian; };
     if (strategy.invert)
         s.invert = [=](Vec2d b, Vec2d* u) { return strategy.invert(toPoint(b), u); };
+    if (strategy.pdfOnSupport)
+        s.pdfOnSupport = [=](Vec2d b) { return strategy.pdfOnSupport(toPoint(b)) * jacobian; };
     return s;
 }
 
@@ -326,11 +329,20 @@ CheckResult CheckClosedForm(const PlanarStrategy& strategy, const PlanarRegion& 
     return r;
 }
 
+CheckResult CheckPdfOnSupport(const PlanarStrategy& strategy, const PlanarCheckOptions& options) {
+    return detail::CompareOnSupport(strategy, options.samplePdfTolerance, options.seed + 6,
+                                    [](const PlanarSample& s) { return s.p; });
+}
+
 std::vector<CheckResult> RunPlanarChecks(const PlanarStrategy& strategy, const PlanarRegion& region,
                                          const PlanarCheckOptions& options) {
-    return {ChiSquareTest(strategy, region, options), CheckNormalization(strategy, region, options),
-            CheckSamplePDF(strategy, options),        CheckInverse(strategy, options),
-            CheckSupport(strategy, region, options),  CheckFinite(strategy, options)};
+    std::vector<CheckResult> results = {
+        ChiSquareTest(strategy, region, options), CheckNormalization(strategy, region, options),
+        CheckSamplePDF(strategy, options),        CheckInverse(strategy, options),
+        CheckSupport(strategy, region, options),  CheckFinite(strategy, options)};
+    if (strategy.pdfOnSupport)
+        results.push_back(CheckPdfOnSupport(strategy, options));
+    return results;
 }
 
 } // namespace aether::stats

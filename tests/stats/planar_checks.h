@@ -57,6 +57,8 @@ CheckResult CheckInverse(const PlanarStrategy& strategy, const PlanarCheckOption
 CheckResult CheckSupport(const PlanarStrategy& strategy, const PlanarRegion& region,
                          const PlanarCheckOptions& options);
 CheckResult CheckFinite(const PlanarStrategy& strategy, const PlanarCheckOptions& options);
+// The density on the support equals pdf at the strategy's samples (see direction_checks.h).
+CheckResult CheckPdfOnSupport(const PlanarStrategy& strategy, const PlanarCheckOptions& options);
 CheckResult CheckClosedForm(const PlanarStrategy& strategy, const PlanarRegion& region,
                             const std::function<double(Vec2d)>& closedForm,
                             const PlanarCheckOptions& options, double tolerance = 1e-4);

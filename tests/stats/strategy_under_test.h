@@ -24,6 +24,8 @@ struct DirectionStrategy {
     std::function<std::optional<DirectionSample>(Vec2d u)> sample; // nullopt: sample rejected
     std::function<double(Vec3d x)> pdf; // density in solid angle, any x on the sphere
     std::function<int(Vec3d x, Vec2d* u /*capacity kMaxPreimages*/)> invert; // empty: none
+    // The density at x known to be a possible sample (no membership test); empty: none.
+    std::function<double(Vec3d x)> pdfOnSupport;
 };
 
 struct PlanarSample {
@@ -37,6 +39,7 @@ struct PlanarStrategy {
     std::function<std::optional<PlanarSample>(Vec2d u)> sample;
     std::function<double(Vec2d p)> pdf; // density in area, any p in the plane
     std::function<int(Vec2d p, Vec2d* u)> invert;
+    std::function<double(Vec2d p)> pdfOnSupport; // as DirectionStrategy's
 };
 
 struct AreaSample {
@@ -51,6 +54,7 @@ struct AreaStrategy {
     std::function<std::optional<AreaSample>(Vec2d u)> sample;
     std::function<double(Vec3d p)> pdf; // density in area, any p on the surface
     std::function<int(Vec3d p, Vec2d* u)> invert;
+    std::function<double(Vec3d p)> pdfOnSupport; // as DirectionStrategy's
 };
 
 } // namespace aether::stats

@@ -43,6 +43,9 @@ void EmitDeclarations(const StrategyKernel& s, std::string& out) {
     out += "struct " + n.sample + " {\n    " + n.out + " x;\n    Float pdf;\n};\n";
     out += SampleSignature(n) + ";\n";
     out += PdfSignature(s, n) + ";\n";
+    out += "// The density at a point the strategy can produce (a sample, or a point found on its\n"
+           "// support otherwise): no test that it can; elsewhere its value means nothing.\n";
+    out += PdfOnSupportSignature(s, n) + ";\n";
     out +=
         "inline constexpr int " + n.maxPreimages + " = " + std::to_string(PreimageCount(s)) + ";\n";
     out += "// Writes at most " + n.maxPreimages + " preimages to u; returns how many.\n";
@@ -112,6 +115,7 @@ CppFiles EmitCpp(const ModuleKernels& module, Precision precision) {
     for (const StrategyKernel& s : module.strategies) {
         EmitSample(s, precision, c);
         EmitPdf(s, precision, c);
+        EmitPdfOnSupport(s, precision, c);
         EmitInvert(s, precision, c);
     }
     c += "} // namespace " + module.cppNamespace + "\n";

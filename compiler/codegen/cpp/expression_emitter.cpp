@@ -143,6 +143,7 @@ std::string ExpressionEmitter::Leaf(Expr e) {
         if (it == parameters_.end()) {
             throw std::logic_error("emit: unbound parameter " + e->name());
         }
+        read_.insert(e->name());
         return it->second;
     }
     case NodeKind::Index: {

@@ -8,6 +8,7 @@
 
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 namespace aether::codegen::cpp {
@@ -40,6 +41,8 @@ public:
     const std::string& Statements() const { return statements_; }
     // The number the next temporary would get.
     int NextTemporary() const { return temporaries_; }
+    // Whether what was emitted so far reads the parameter bound as `name`.
+    bool Reads(const std::string& name) const { return read_.count(name) != 0; }
 
 private:
     struct Text {
@@ -61,6 +64,7 @@ private:
     std::string indent_;
     std::unordered_map<int, std::string> uniforms_;
     std::unordered_map<std::string, std::string> parameters_;
+    std::unordered_set<std::string> read_;
     std::unordered_map<const symbolic::Node*, int> uses_;
     std::unordered_map<const symbolic::Node*, Text> emitted_;
     std::string statements_;

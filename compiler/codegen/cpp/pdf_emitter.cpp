@@ -1,5 +1,5 @@
 // NAMEPDF: the sum over the branches of their choices' probability times their guarded
-// densities (and the tables' densities at the warped preimages).
+// densities (and the tables' densities at the warped preimages); NAMEPDFOnSupport.
 #include "codegen/cpp/spelling.h"
 #include "symbolic/ops.h"
 
@@ -66,7 +66,88 @@ void EmitPdfWithWarps(const StrategyKernel& s, Precision precision, std::string&
     out += PdfSignature(s, n) + " {\n" + emitter.Statements() + body + "    return pdf;\n}\n\n";
 }
 
+// The branch whose common density is the density on the support, or null: the branch of a
+// strategy's only term, or the one branch of a one-to-one strategy (a point of its image has
+// one preimage) whose candidate preimages all have the same density.
+const KernelBranch* UnguardedBranch(const StrategyKernel& s) {
+    const KernelBranch* found = nullptr;
+    std::size_t terms = 0, live = 0;
+    for (const KernelBranch& b : s.branches) {
+        terms += b.form.guards.size();
+        if (!b.form.guards.empty()) {
+            found = &b;
+            ++live;
+        }
+    }
+    if (!found || !found->form.commonDensity) {
+        return nullptr;
+    }
+    return terms == 1 || (live == 1 && s.oneToOne && found->warps.empty()) ? found : nullptr;
+}
+
+std::string CallArguments(const StrategyKernel& s) {
+    std::string a = CppName(s.point->name());
+    for (Expr p : s.parameters) {
+        a += ", " + CppName(p->name());
+    }
+    return a;
+}
+
 } // namespace
+
+// NAMEPDFOnSupport: the density of the point's one preimage without its guard (the caller
+// vouches for what the guard tests); where the guards must tell which candidates are
+// preimages (several terms of different densities, or of a map that is not one-to-one), it
+// is NAMEPDF.
+void EmitPdfOnSupport(const StrategyKernel& s, Precision precision, std::string& out) {
+    const Names n = NamesOf(s);
+    const KernelBranch* b = UnguardedBranch(s);
+    if (!b) {
+        out += PdfOnSupportSignature(s, n) + " {\n    return " + n.pdfFn + "(" + CallArguments(s)
+               + ");\n}\n\n";
+        return;
+    }
+    ExpressionEmitter emitter(precision);
+    BindLeaves(emitter, s, nullptr, /*withPoint=*/true);
+    const auto unread = [&](const std::string& name) {
+        return !emitter.Reads(name) && !s.tables.count(name);
+    };
+    Scalarizer scalars;
+    if (b->warps.empty()) {
+        const Expr pdf =
+            Prepare(scalars.Scalar(symbolic::Mul(b->probability, b->form.commonDensity)));
+        emitter.CountUses(pdf);
+        const std::string value = emitter.Emit(pdf);
+        out += PdfOnSupportSignature(s, n, unread) + " {\n" + emitter.Statements() + "    return "
+               + value + ";\n}\n\n";
+        return;
+    }
+    const Expr weight =
+        Prepare(scalars.Scalar(symbolic::Mul(b->probability, b->form.densities.front())));
+    emitter.CountUses(weight);
+    std::vector<std::pair<std::string, std::vector<Expr>>> lookups;
+    for (const KernelWarp& w : b->warps) {
+        std::vector<Expr> u;
+        for (int c = 0; c < w.count; ++c) {
+            u.push_back(
+                Prepare(scalars.Scalar(b->form.inverse.preimages.front()
+                                           .u[std::size_t(EngineIndex(*b, w.dimension + c))])));
+            emitter.CountUses(u.back());
+        }
+        lookups.emplace_back(w.table, std::move(u));
+    }
+    std::string density;
+    for (const auto& [table, u] : lookups) {
+        density += (density.empty() ? "" : " * ") + CppName(table) + ".PDF("
+                   + Pack(EmitAll(emitter, u)) + ")";
+    }
+    const std::string factor =
+        weight->IsLiteral(symbolic::Rational(1)) ? std::string() : " * " + emitter.Emit(weight);
+    // As in NAMEPDF: a table's 0 is the term's 0 where the map's density is unbounded.
+    out += PdfOnSupportSignature(s, n, unread) + " {\n" + emitter.Statements()
+           + "    const Float warpDensity = " + density
+           + ";\n    return warpDensity > 0 ? warpDensity" + factor + " : Float(0);\n}\n\n";
+}
 
 void EmitPdf(const StrategyKernel& s, Precision precision, std::string& out) {
     if (HasWarps(s)) {

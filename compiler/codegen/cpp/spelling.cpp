@@ -53,16 +53,20 @@ std::string UniformType(int count) {
     return count == 1 ? "Float" : "Vec" + std::to_string(count);
 }
 
-std::string Arguments(const StrategyKernel& s) {
+std::string Arguments(const StrategyKernel& s,
+                      const std::function<bool(const std::string&)>& unused) {
     std::string a;
     for (Expr p : s.parameters) {
+        a += ", ";
+        if (unused && unused(p->name())) {
+            a += "[[maybe_unused]] ";
+        }
         if (const auto table = s.tables.find(p->name()); table != s.tables.end()) {
-            a += ", const Table" + std::to_string(table->second) + "D& " + CppName(p->name());
+            a += "const Table" + std::to_string(table->second) + "D& " + CppName(p->name());
             continue;
         }
         const std::string type = TypeOf(p->shape());
-        a += ", " + (p->shape().IsMatrix() ? "const " + type + "&" : type) + " "
-             + CppName(p->name());
+        a += (p->shape().IsMatrix() ? "const " + type + "&" : type) + " " + CppName(p->name());
     }
     return a;
 }
@@ -160,6 +164,7 @@ Names NamesOf(const StrategyKernel& s) {
     n.sample = n.camel + "Sample";
     n.sampleFn = "Sample" + n.camel;
     n.pdfFn = n.camel + "PDF";
+    n.pdfOnSupportFn = n.camel + "PDFOnSupport";
     n.invertFn = "Invert" + n.camel;
     n.maxPreimages = "k" + n.camel + "MaxPreimages";
     n.out = TypeOf(s.OutputShape());
@@ -173,6 +178,13 @@ std::string SampleSignature(const Names& n) {
 }
 std::string PdfSignature(const StrategyKernel& s, const Names& n) {
     return "Float " + n.pdfFn + "(" + n.out + " " + CppName(s.point->name()) + n.args + ")";
+}
+std::string PdfOnSupportSignature(const StrategyKernel& s, const Names& n,
+                                  const std::function<bool(const std::string&)>& unused) {
+    const std::string point = CppName(s.point->name());
+    return "Float " + n.pdfOnSupportFn + "("
+           + (unused && unused(s.point->name()) ? "[[maybe_unused]] " : "") + n.out + " " + point
+           + (unused ? Arguments(s, unused) : n.args) + ")";
 }
 std::string InvertSignature(const StrategyKernel& s, const Names& n) {
     return "int " + n.invertFn + "(" + n.out + " " + CppName(s.point->name()) + n.args + ", "

@@ -7,6 +7,7 @@
 #include "codegen/cpp/scalarize.h"
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,11 @@ std::string CppName(const std::string& name);
 std::string TypeOf(symbolic::Shape shape);
 // Up to four uniforms as a vector; more (a strategy with several choices) as an array.
 std::string UniformType(int count);
-// Parameters as C++ arguments: ", Float alpha, Vec3 wo".
-std::string Arguments(const StrategyKernel& s);
+// Parameters as C++ arguments: ", Float alpha, Vec3 wo"; those `unused` names are
+// [[maybe_unused]] (a density that is constant on the support reads neither point nor all
+// parameters).
+std::string Arguments(const StrategyKernel& s,
+                      const std::function<bool(const std::string&)>& unused = {});
 // The spelling of the strategy's uniform dimension d.
 std::string UniformText(const StrategyKernel& s, int d);
 // Binds the parameters, the query point if asked, and the engine's uniforms of `branch` (none
@@ -48,20 +52,24 @@ std::vector<std::string> EmitAll(ExpressionEmitter& emitter,
 
 // The generated names of one strategy NAME and its C++ types.
 struct Names {
-    std::string camel, sample, sampleFn, pdfFn, invertFn, maxPreimages, out, uniforms, args;
+    std::string camel, sample, sampleFn, pdfFn, pdfOnSupportFn, invertFn, maxPreimages, out,
+        uniforms, args;
 };
 Names NamesOf(const StrategyKernel& s);
 std::string SampleSignature(const Names& n);
 std::string PdfSignature(const StrategyKernel& s, const Names& n);
+std::string PdfOnSupportSignature(const StrategyKernel& s, const Names& n,
+                                  const std::function<bool(const std::string&)>& unused = {});
 std::string InvertSignature(const StrategyKernel& s, const Names& n);
 
 std::size_t PreimageCount(const StrategyKernel& s); // over all branches
 bool HasChoices(const StrategyKernel& s);
 bool HasWarps(const StrategyKernel& s);
 
-// The definitions of SampleNAME, NAMEPDF and InvertNAME, appended to `out`.
+// The definitions of SampleNAME, NAMEPDF, NAMEPDFOnSupport and InvertNAME, appended to `out`.
 void EmitSample(const StrategyKernel& s, Precision precision, std::string& out);
 void EmitPdf(const StrategyKernel& s, Precision precision, std::string& out);
+void EmitPdfOnSupport(const StrategyKernel& s, Precision precision, std::string& out);
 void EmitInvert(const StrategyKernel& s, Precision precision, std::string& out);
 
 } // namespace aether::codegen::cpp::detail
