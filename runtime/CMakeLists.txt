@@ -63,6 +63,7 @@ aether_add_unit_tests(aether_rt_tests
         integrator/emitter_table_test.cpp
         integrator/path_test.cpp
         math/frame_test.cpp
+        math/kernel_test.cpp
         math/piecewise_constant_test.cpp
         math/transform_test.cpp
         math/vector_test.cpp

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace aether::kernel {
@@ -64,6 +65,15 @@ inline T SafeAsin(T x) {
 template <class T>
 inline T SafeAcos(T x) {
     return std::acos(std::clamp(x, T(-1), T(1)));
+}
+// 1 / |v| from s = |v|^2, exactly 1 where s is 1 to within the rounding of a unit vector's
+// components (|s - 1| <= 4 eps; the true factor is then within 2 eps of 1): a direction its
+// caller normalized is used bit for bit as it is, as code that trusts its caller's unit
+// vectors uses it, so that a sum with a nearly opposite vector cancels exactly (Sterbenz).
+template <class T>
+inline T InverseLength(T s) {
+    constexpr T kUnitBand = 4 * std::numeric_limits<T>::epsilon();
+    return std::abs(s - T(1)) <= kUnitBand ? T(1) : T(1) / SafeSqrt(s);
 }
 template <class T>
 inline T Sign(T x) {

@@ -161,11 +161,18 @@ TEST_CASE("generated GGX normals") {
 // Reflections, above the surface only (the strategies' require): below it, near x = -o, the
 // density of a kept reflection would grow like 1 / |x + o|, beyond any cell quadrature. f64
 // passes. f32 at grazing incidence (cos theta_o = 0.01) fails at alpha <= 0.1 through the
-// float normalisation of wo: o = wo / |wo| carries 6e-8 in each component, against half-vector
-// components x + o of ~1e-4 there, so the float pdf at alpha = 0.01 is off by 4e-4 (sample pdf
-// 4.5e-4 beyond an allowance of 2.7e-5, closed form 4.2e-4) and the inverse's azimuth near the
-// lobe's axis by 6.7e-4 (allowed 5.4e-4; at alpha = 0.1 6e-5 against 3.8e-5); the f64 code of
-// the same formulas at the same float point is within 1.9e-5. alpha >= 0.5 passes.
+// rounding of the float inputs, not the arithmetic: near the mirror direction the half vector
+// x + o cancels to 1/30 of its terms, so a third of an ulp of x.x, which moves x off the
+// sphere (the harness's allowance for the rounding of x is taken along the sphere only),
+// moves the density by 6e-5 at alpha = 0.01 (u = (0.5274, 0.9971): the sample's density
+// 20163.603 is the exact density at the exact sample to 3e-8, and the float pdf at the
+// rounded sample, 20162.422, is the same formula evaluated in double at that rounded point
+// to 3e-8). The closed-form comparison (float query points and wo against double ones:
+// 2.8e-4 at the worst point, where the double formula at the float inputs agrees with the
+// float pdf to 3e-8) and the inverse's azimuth near the lobe's axis (6.7e-4 against an
+// allowance of 5.4e-4; at alpha = 0.1 6e-5 against 3.8e-5) fail the same way. A float
+// implementation of pbrt's normalize(wo + wi) has the same sensitivity; only evaluating the
+// half vector with the point's radial rounding removed would pass. alpha >= 0.5 passes.
 TEST_CASE("generated Beckmann reflection, cos theta_o = 1") {
     RequireReflection(Distribution::Beckmann, 1, 131);
 }

@@ -287,6 +287,32 @@ ExpressionEmitter::Text ExpressionEmitter::EmitAdd(Expr e) {
     return {s, kAdditive};
 }
 
+namespace {
+
+// s = v.x^2 + v.y^2 (+ v.z^2 ...), all the components of one vector parameter v.
+bool IsParameterSquaredLength(Expr s) {
+    if (!s->Is(NodeKind::Add) || s->arity() < 2) {
+        return false;
+    }
+    Expr vector;
+    unsigned components = 0;
+    for (Expr t : s->operands()) {
+        if (!t->Is(NodeKind::Pow) || !t->operand(1)->IsLiteral(Rational(2))) {
+            return false;
+        }
+        Expr c = t->operand(0);
+        if (!c->Is(NodeKind::Index) || !c->operand(0)->Is(NodeKind::Parameter)
+            || (vector && c->operand(0) != vector) || c->index() < 0 || c->index() >= 4) {
+            return false;
+        }
+        vector = c->operand(0);
+        components |= 1u << c->index();
+    }
+    return vector->shape().IsVector() && components == (1u << vector->shape().rows) - 1;
+}
+
+} // namespace
+
 ExpressionEmitter::Text ExpressionEmitter::EmitMul(Expr e) {
     std::string numerator;
     std::string denominator;
@@ -305,7 +331,9 @@ ExpressionEmitter::Text ExpressionEmitter::EmitMul(Expr e) {
             append(numerator, FloatLiteral(-f->value().ToDouble(), precision_));
             continue;
         }
-        if (f->Is(NodeKind::Pow) && IsNegative(f->operand(1))) {
+        if (f->Is(NodeKind::Pow) && IsNegative(f->operand(1))
+            && !(f->operand(1)->IsLiteral(Rational(-1, 2))
+                 && IsParameterSquaredLength(f->operand(0)))) {
             const Rational power = symbolic::Negate(f->operand(1)->value());
             // A reciprocal used more than once: its base is computed once (the Pow node, not
             // the base, is what the use count saw).
@@ -332,6 +360,10 @@ ExpressionEmitter::Text ExpressionEmitter::EmitMul(Expr e) {
 }
 
 ExpressionEmitter::Text ExpressionEmitter::EmitPow(Expr base, const Expr& exponent) {
+    if (exponent->IsLiteral(Rational(-1, 2)) && IsParameterSquaredLength(base)) {
+        // normalize(wo) of a direction parameter, which its caller has usually normalized.
+        return {"InverseLength(" + At(base, kConditional) + ")", kAtomic};
+    }
     if (!exponent->IsLiteral()) {
         return {"std::pow(" + At(base, kConditional) + ", " + At(exponent, kConditional) + ")",
                 kAtomic};
