@@ -41,18 +41,29 @@ private:
     // visible (a name that shadows an outer one) gets a suffix, since `auto x = x.f();` in
     // C++ would read the x it declares.
     std::string Declare(const std::string& name) {
-        const auto visible = [&](const std::string& cpp) {
-            return std::any_of(scopes_.begin(), scopes_.end(), [&](const Scope& scope) {
-                return std::any_of(scope.names.begin(), scope.names.end(),
-                                   [&](const auto& entry) { return entry.second == cpp; });
-            });
-        };
         std::string cpp = CppName(name);
-        while (visible(cpp)) {
+        while (Visible(cpp)) {
             cpp = CppName(name) + "_" + std::to_string(temporaries_++);
         }
         scopes_.back().names[name] = cpp;
         return cpp;
+    }
+    // A C++ name of the back end's own (`candidate3`) in the innermost scope: never one a
+    // visible local has, and kept from the locals declared after it (under a key no name in
+    // the language can spell).
+    std::string Temporary(const std::string& prefix) {
+        std::string cpp;
+        do {
+            cpp = prefix + std::to_string(temporaries_++);
+        } while (Visible(cpp));
+        scopes_.back().names["$" + cpp] = cpp;
+        return cpp;
+    }
+    bool Visible(const std::string& cpp) const {
+        return std::any_of(scopes_.begin(), scopes_.end(), [&](const Scope& scope) {
+            return std::any_of(scope.names.begin(), scope.names.end(),
+                               [&](const auto& entry) { return entry.second == cpp; });
+        });
     }
     // The C++ name of a visible local, null when the name is not one.
     const std::string* LocalName(const std::string& name) const {
@@ -558,9 +569,9 @@ void Emitter::For(const ForStmt& s, int indent, std::ostringstream& out) {
     const std::string pad = Indent(indent);
     if (s.end) {
         // The bounds are evaluated once, before the first iteration (in the enclosing scope).
-        const std::string end = "end" + std::to_string(temporaries_++);
         const std::string begin = Expression(*s.begin), last = Expression(*s.end);
         scopes_.emplace_back();
+        const std::string end = Temporary("end");
         const std::string var = Declare(s.variable.name);
         out << pad << "for (int64_t " << var << " = " << begin << ", " << end << " = " << last
             << "; " << var << " < " << end << "; ++" << var << ") {\n";
@@ -589,8 +600,9 @@ void Emitter::For(const ForStmt& s, int indent, std::ostringstream& out) {
     // local path that the loop does not assign to is a view of that path's slots.
     out << pad << "{\n";
     std::vector<std::string> names;
+    scopes_.emplace_back(); // the block's: its candidates
     for (const Argument& a : call->arguments) {
-        const std::string name = "candidate" + std::to_string(temporaries_++);
+        const std::string name = Temporary("candidate");
         const std::optional<std::string> view = SliceView(*a.value, s.body->statements);
         // Weights are computed when the body asks for them, from the candidates as they are
         // then: a path the body changes is copied, so that they stay the ones combine was given.
@@ -609,6 +621,7 @@ void Emitter::For(const ForStmt& s, int indent, std::ostringstream& out) {
     }
     out << "})) {\n";
     Body(*s.body, indent + 2, out);
+    scopes_.pop_back();
     scopes_.pop_back();
     out << pad << "    }\n" << pad << "}\n";
 }
@@ -648,7 +661,8 @@ std::string Emitter::Function(const FunctionItem& f, bool isPixel) {
     const std::string result =
         f.signature.result ? TypeName(f.signature.result.get(), f.range) : "void";
     out << "static " << result << " " << (isPixel ? "Pixel" : CppName(f.name.name))
-        << "(const Parameters& params, const aether::rt::PathContext& context";
+        << "([[maybe_unused]] const Parameters& params, [[maybe_unused]] const "
+           "aether::rt::PathContext& context";
     scopes_.emplace_back();
     for (const Parameter& p : f.signature.parameters) {
         const std::string t = TypeName(p.type.get(), p.range);
@@ -739,8 +753,8 @@ std::string Emitter::Emit() {
     out << "};\n\n";
     out << "struct State {\n    const aether::rt::RenderScene* scene;\n    Parameters "
            "params;\n};\n\n"
-        << "void* Create(const aether::rt::RenderScene* scene, const double* values, "
-           "std::string* error) {\n"
+        << "void* Create(const aether::rt::RenderScene* scene, [[maybe_unused]] const double* "
+           "values, std::string* error) {\n"
         << "    *error = aether::rt::UnsupportedScene(*scene, kStrategies);\n"
         << "    if (!error->empty()) {\n        return nullptr;\n    }\n"
         << "    Parameters params{};\n";
