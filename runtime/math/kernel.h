@@ -75,6 +75,26 @@ inline T InverseLength(T s) {
     constexpr T kUnitBand = 4 * std::numeric_limits<T>::epsilon();
     return std::abs(s - T(1)) <= kUnitBand ? T(1) : T(1) / SafeSqrt(s);
 }
+// |v|^2 - 1 for a vector of length about 1, the largest component's square first by fma (its
+// product exact, one rounding at the scale of |v_max^2 - 1|): the rounding of a unit vector's
+// length, which |v|^2 - 1 in plain arithmetic loses entirely (it rounds to 0 or to an ulp).
+template <class T>
+inline T UnitExcess(T a, T b, T c) {
+    if (std::abs(b) > std::abs(a) && std::abs(b) >= std::abs(c)) {
+        std::swap(a, b);
+    } else if (std::abs(c) > std::abs(a)) {
+        std::swap(a, c);
+    }
+    return std::fma(c, c, std::fma(b, b, std::fma(a, a, T(-1))));
+}
+// Component x + o of the sum of two unit vectors given with rounded lengths (|x|^2 = 1 + ex,
+// |o|^2 = 1 + eo): that of x / |x| + o / |o|. Where x is nearly -o (a half vector at grazing
+// incidence) x + o is exact (Sterbenz) and cancels to a small fraction of its terms, which
+// then magnifies the lengths' rounding; the correction removes it.
+template <class T>
+inline T HalfVectorSum(T x, T o, T ex, T eo) {
+    return (x + o) - T(0.5) * (ex * x + eo * o);
+}
 template <class T>
 inline T Sign(T x) {
     return T((x > 0) - (x < 0));

@@ -45,10 +45,6 @@ foreach(precision f32 f64)
     add_executable(stats-generated-${precision} generated_bsdf_test.cpp generated_test.cpp)
     target_link_libraries(stats-generated-${precision} PRIVATE aether_stats aether_catch_main
         aether_warnings aether_stats_stdlib_${precision})
-    # Tags cases that fail in one precision only (generated_common.h).
-    string(TOUPPER ${precision} precision_upper)
-    target_compile_definitions(stats-generated-${precision} PRIVATE
-        AETHER_GENERATED_${precision_upper})
     catch_discover_tests(stats-generated-${precision} TEST_PREFIX "stats ${precision}: ")
 endforeach()
 

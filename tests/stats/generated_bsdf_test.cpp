@@ -7,9 +7,6 @@
 // The generated reflections (and Blinn-Phong) require their direction above the surface, as
 // the hand-written MicrofacetReflection rejects the others: a sample of density 0 is no sample
 // for the harness (Rejecting), and the density integrates to the share of samples above.
-//
-// Cases tagged [!mayfail] (in one precision: AETHER_MAYFAIL_IN_F32) fail checks through
-// defects of the generated code, written down at each case.
 #include "blinn_phong.h"
 #include "generated_common.h"
 #include "microfacet.h"
@@ -159,27 +156,20 @@ TEST_CASE("generated GGX normals") {
 }
 
 // Reflections, above the surface only (the strategies' require): below it, near x = -o, the
-// density of a kept reflection would grow like 1 / |x + o|, beyond any cell quadrature. f64
-// passes. f32 at grazing incidence (cos theta_o = 0.01) fails at alpha <= 0.1 through the
-// rounding of the float inputs, not the arithmetic: near the mirror direction the half vector
-// x + o cancels to 1/30 of its terms, so a third of an ulp of x.x, which moves x off the
-// sphere (the harness's allowance for the rounding of x is taken along the sphere only),
-// moves the density by 6e-5 at alpha = 0.01 (u = (0.5274, 0.9971): the sample's density
-// 20163.603 is the exact density at the exact sample to 3e-8, and the float pdf at the
-// rounded sample, 20162.422, is the same formula evaluated in double at that rounded point
-// to 3e-8). The closed-form comparison (float query points and wo against double ones:
-// 2.8e-4 at the worst point, where the double formula at the float inputs agrees with the
-// float pdf to 3e-8) and the inverse's azimuth near the lobe's axis (6.7e-4 against an
-// allowance of 5.4e-4; at alpha = 0.1 6e-5 against 3.8e-5) fail the same way. A float
-// implementation of pbrt's normalize(wo + wi) has the same sensitivity; only evaluating the
-// half vector with the point's radial rounding removed would pass. alpha >= 0.5 passes.
+// density of a kept reflection would grow like 1 / |x + o|, beyond any cell quadrature. At
+// grazing incidence (cos theta_o = 0.01) and alpha = 0.01 the half vector x + o cancels to
+// 1/30 of its terms near the mirror direction, which magnifies the rounding of the two unit
+// vectors' lengths (|x|^2 - 1 = -4e-8 for a float sample): summed plainly, the float pdf is
+// 6e-5 off at a sample, 3e-4 off the closed form, and the inverse's azimuth 7e-4 (pbrt's
+// normalize(wo + wi) in float alike). The generated code sums them as HalfVectorSum, with
+// the lengths' rounding removed (kernel.h); these cases test that it does.
 TEST_CASE("generated Beckmann reflection, cos theta_o = 1") {
     RequireReflection(Distribution::Beckmann, 1, 131);
 }
 TEST_CASE("generated Beckmann reflection, cos theta_o = 0.5") {
     RequireReflection(Distribution::Beckmann, 0.5, 133);
 }
-TEST_CASE("generated Beckmann reflection, cos theta_o = 0.01", AETHER_MAYFAIL_IN_F32) {
+TEST_CASE("generated Beckmann reflection, cos theta_o = 0.01") {
     RequireReflection(Distribution::Beckmann, 1e-2, 135);
 }
 TEST_CASE("generated GGX reflection, cos theta_o = 1") {
@@ -188,7 +178,7 @@ TEST_CASE("generated GGX reflection, cos theta_o = 1") {
 TEST_CASE("generated GGX reflection, cos theta_o = 0.5") {
     RequireReflection(Distribution::GGX, 0.5, 139);
 }
-TEST_CASE("generated GGX reflection, cos theta_o = 0.01", AETHER_MAYFAIL_IN_F32) {
+TEST_CASE("generated GGX reflection, cos theta_o = 0.01") {
     RequireReflection(Distribution::GGX, 1e-2, 141);
 }
 

@@ -37,13 +37,6 @@ inline constexpr bool kDouble = std::is_same_v<g::Float, double>;
     ::aether::stats::generated::Area<NS::Float, NS::Vec2, NS::Vec3>(                               \
         #NS " " #NAME, AETHER_BIND(NS, NAME __VA_OPT__(, ) __VA_ARGS__))
 
-// A Catch2 tag for cases that fail, through defects of the generated code, in f32 only.
-#ifdef AETHER_GENERATED_F32
-#define AETHER_MAYFAIL_IN_F32 "[!mayfail]"
-#else
-#define AETHER_MAYFAIL_IN_F32 ""
-#endif
-
 template <class S>
 S Named(S strategy, const std::string& parameters) {
     strategy.name += " " + parameters;

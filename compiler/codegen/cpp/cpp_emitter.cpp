@@ -106,9 +106,10 @@ CppFiles EmitCpp(const ModuleKernels& module, Precision precision) {
     c = Preamble(module, precision);
     c += "#include \"" + module.fileStem + ".h\"\n\n#include <algorithm>\n#include <cmath>\n\n";
     c += "namespace " + module.cppNamespace + " {\n\n";
-    c += "using aether::kernel::InverseLength;\nusing aether::kernel::SafeAcos;\n"
-         "using aether::kernel::SafeAsin;\n";
-    c += "using aether::kernel::SafeSqrt;\nusing aether::kernel::Sign;\n";
+    c += "using aether::kernel::HalfVectorSum;\nusing aether::kernel::InverseLength;\n"
+         "using aether::kernel::SafeAcos;\nusing aether::kernel::SafeAsin;\n";
+    c += "using aether::kernel::SafeSqrt;\nusing aether::kernel::Sign;\n"
+         "using aether::kernel::UnitExcess;\n";
     if (std::any_of(module.strategies.begin(), module.strategies.end(), HasChoices)) {
         c += "using aether::kernel::SampleDiscrete;\n";
     }

@@ -1,6 +1,7 @@
 #include "codegen/cpp/expression_emitter.h"
 
 #include "symbolic/context.h"
+#include "symbolic/ops.h"
 #include "symbolic/printer.h"
 
 #include <cmath>
@@ -181,8 +182,10 @@ ExpressionEmitter::Text ExpressionEmitter::EmitUncached(Expr e) {
     case NodeKind::Parameter:
     case NodeKind::Index:
         return {Leaf(e), kAtomic};
-    case NodeKind::Add:
-        return EmitAdd(e);
+    case NodeKind::Add: {
+        Text sum;
+        return EmitHalfVectorSum(e, &sum) ? sum : EmitAdd(e);
+    }
     case NodeKind::Mul:
         return EmitMul(e);
     case NodeKind::Pow:
@@ -289,29 +292,124 @@ ExpressionEmitter::Text ExpressionEmitter::EmitAdd(Expr e) {
 
 namespace {
 
-// s = v.x^2 + v.y^2 (+ v.z^2 ...), all the components of one vector parameter v.
-bool IsParameterSquaredLength(Expr s) {
+// v when s = v.x^2 + v.y^2 (+ v.z^2 ...) over all the components of one vector parameter v;
+// null otherwise.
+Expr SquaredLengthOf(Expr s) {
     if (!s->Is(NodeKind::Add) || s->arity() < 2) {
-        return false;
+        return Expr();
     }
     Expr vector;
     unsigned components = 0;
     for (Expr t : s->operands()) {
         if (!t->Is(NodeKind::Pow) || !t->operand(1)->IsLiteral(Rational(2))) {
-            return false;
+            return Expr();
         }
         Expr c = t->operand(0);
         if (!c->Is(NodeKind::Index) || !c->operand(0)->Is(NodeKind::Parameter)
             || (vector && c->operand(0) != vector) || c->index() < 0 || c->index() >= 4) {
-            return false;
+            return Expr();
         }
         vector = c->operand(0);
         components |= 1u << c->index();
     }
-    return vector->shape().IsVector() && components == (1u << vector->shape().rows) - 1;
+    const bool all = vector->shape().IsVector() && components == (1u << vector->shape().rows) - 1;
+    return all ? vector : Expr();
+}
+
+bool IsParameterSquaredLength(Expr s) {
+    return static_cast<bool>(SquaredLengthOf(s));
 }
 
 } // namespace
+
+namespace {
+
+// A term of a sum as its sign and its factors: -2 * a * b is (-1, {2, a, b}) with the -1 apart.
+struct SignedTerm {
+    bool negative = false;
+    std::vector<Expr> factors;
+};
+
+SignedTerm Split(Expr term) {
+    SignedTerm t;
+    if (!term->Is(NodeKind::Mul)) {
+        t.factors.push_back(term);
+        return t;
+    }
+    for (Expr f : term->operands()) {
+        if (f->IsLiteral(Rational(-1))) {
+            t.negative = !t.negative;
+        } else {
+            t.factors.push_back(f);
+        }
+    }
+    return t;
+}
+
+// Index(v, i) of a vector of three components.
+bool IsComponentOf(Expr e, Expr vector, int* i) {
+    if (!e->Is(NodeKind::Index) || e->operand(0) != vector) {
+        return false;
+    }
+    *i = e->index();
+    return true;
+}
+
+} // namespace
+
+// x_i + o_i (or its negation) with x the unit point and o_i = wo_i * |wo|^-1 a normalized
+// vector parameter's component.
+bool ExpressionEmitter::EmitHalfVectorSum(Expr e, Text* text) {
+    if (!unitPoint_ || e->arity() != 2 || !unitPoint_->shape().IsVector()
+        || unitPoint_->shape().rows != 3) {
+        return false;
+    }
+    for (int k = 0; k < 2; ++k) {
+        const SignedTerm x = Split(e->operand(std::size_t(k)));
+        const SignedTerm o = Split(e->operand(std::size_t(1 - k)));
+        int i = -1, j = -1;
+        if (x.negative != o.negative || x.factors.size() != 1 || o.factors.size() != 2
+            || !IsComponentOf(x.factors[0], unitPoint_, &i)) {
+            continue;
+        }
+        for (int f = 0; f < 2; ++f) {
+            const Expr component = o.factors[std::size_t(f)];
+            const Expr scale = o.factors[std::size_t(1 - f)];
+            if (!scale->Is(NodeKind::Pow) || !scale->operand(1)->IsLiteral(Rational(-1, 2))) {
+                continue;
+            }
+            const Expr wo = SquaredLengthOf(scale->operand(0));
+            if (!IsComponentOf(component, wo, &j) || j != i || wo->shape().rows != 3) {
+                continue;
+            }
+            const std::string ex = Excess(unitPoint_, Expr());
+            const std::string eo = Excess(wo, scale);
+            const std::string sum = "HalfVectorSum(" + Atom(x.factors[0]) + ", "
+                                    + Atom(symbolic::Mul(component, scale)) + ", " + ex + ", " + eo
+                                    + ")";
+            *text = x.negative ? Text{"-" + sum, kUnary} : Text{sum, kAtomic};
+            return true;
+        }
+    }
+    return false;
+}
+
+// A temporary for UnitExcess of `vector` (times `scale`, when given), defined once.
+std::string ExpressionEmitter::Excess(Expr vector, const Expr& scale) {
+    std::vector<std::string> parts;
+    for (int c = 0; c < 3; ++c) {
+        const Expr component = symbolic::Index(vector, c);
+        parts.push_back(Atom(scale ? symbolic::Mul(component, scale) : component));
+    }
+    const std::string call = "UnitExcess(" + parts[0] + ", " + parts[1] + ", " + parts[2] + ")";
+    if (const auto it = excess_.find(call); it != excess_.end()) {
+        return it->second;
+    }
+    const std::string name = "t" + std::to_string(temporaries_++);
+    statements_ += indent_ + "const Float " + name + " = " + call + ";\n";
+    excess_.emplace(call, name);
+    return name;
+}
 
 ExpressionEmitter::Text ExpressionEmitter::EmitMul(Expr e) {
     std::string numerator;

@@ -41,6 +41,10 @@ public:
     const std::string& Statements() const { return statements_; }
     // The number the next temporary would get.
     int NextTemporary() const { return temporaries_; }
+    // The point is a unit direction (a density in solid angle): a component of its sum with a
+    // normalized vector parameter, x + normalize(wo), is then HalfVectorSum, the lengths'
+    // rounding removed.
+    void SetUnitPoint(symbolic::Expr point) { unitPoint_ = std::move(point); }
     // Whether what was emitted so far reads the parameter bound as `name`.
     bool Reads(const std::string& name) const { return read_.count(name) != 0; }
 
@@ -52,6 +56,8 @@ private:
     Text EmitNode(symbolic::Expr e);
     Text EmitUncached(symbolic::Expr e);
     Text EmitAdd(symbolic::Expr e);
+    bool EmitHalfVectorSum(symbolic::Expr e, Text* text);
+    std::string Excess(symbolic::Expr vector, const symbolic::Expr& scale);
     Text EmitMul(symbolic::Expr e);
     Text EmitPow(symbolic::Expr base, const symbolic::Expr& exponent);
     std::string At(symbolic::Expr e, int precedence);
@@ -65,6 +71,8 @@ private:
     std::unordered_map<int, std::string> uniforms_;
     std::unordered_map<std::string, std::string> parameters_;
     std::unordered_set<std::string> read_;
+    symbolic::Expr unitPoint_;
+    std::unordered_map<std::string, std::string> excess_; // UnitExcess temporaries by argument
     std::unordered_map<const symbolic::Node*, int> uses_;
     std::unordered_map<const symbolic::Node*, Text> emitted_;
     std::string statements_;

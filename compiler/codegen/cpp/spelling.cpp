@@ -90,6 +90,9 @@ void BindLeaves(ExpressionEmitter& emitter, const StrategyKernel& s, const Kerne
     }
     if (withPoint) {
         emitter.BindParameter(s.point->name(), CppName(s.point->name()));
+        if (s.branches.front().form.density.measure == symbolic::Measure::SolidAngle) {
+            emitter.SetUnitPoint(s.point);
+        }
     }
 }
 
