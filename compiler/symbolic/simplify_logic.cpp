@@ -32,6 +32,8 @@ bool Above(const RuleInput& in) {
 
 const RuleTable& LogicRules() {
     static Wilds p;
+    // A second truth value (the wild x, bool-shaped for the patterns).
+    static const Expr other = p.ctx.Wild(kX, WildKind::Any, Shape::Bool());
     using enum FloatSafety;
     static const RuleTable table = {
         // Comparisons of literals are decided exactly in rationals.
@@ -53,10 +55,13 @@ const RuleTable& LogicRules() {
         Rewrite("and-false", And(p.cond, p.False()), p.False(), Exact),
         Rewrite("and-self", And(p.cond, p.cond), p.cond, Exact),
         Rewrite("and-contradiction", And(p.cond, Not(p.cond)), p.False(), Exact),
+        // The guards of a density conjoin conditions that its parts share.
+        Rewrite("and-absorb", And(p.cond, And(p.cond, other)), And(p.cond, other), Exact),
         Rewrite("or-false", Or(p.cond, p.False()), p.cond, Exact),
         Rewrite("or-true", Or(p.cond, p.True()), p.True(), Exact),
         Rewrite("or-self", Or(p.cond, p.cond), p.cond, Exact),
         Rewrite("or-excluded-middle", Or(p.cond, Not(p.cond)), p.True(), Exact),
+        Rewrite("or-absorb", Or(p.cond, Or(p.cond, other)), Or(p.cond, other), Exact),
         Rewrite("not-true", Not(p.True()), p.False(), Exact),
         Rewrite("not-false", Not(p.False()), p.True(), Exact),
         Rewrite("not-not", Not(Not(p.cond)), p.cond, Exact),
