@@ -316,13 +316,11 @@ Expr SquaredLengthOf(Expr s) {
     return all ? vector : Expr();
 }
 
-bool IsParameterSquaredLength(Expr s) {
-    return static_cast<bool>(SquaredLengthOf(s));
+// base^exponent = |v|^-1 of a vector parameter v (normalize(v) = v * it), which is emitted
+// as InverseLength.
+bool IsInverseLength(Expr base, const Expr& exponent) {
+    return exponent->IsLiteral(Rational(-1, 2)) && SquaredLengthOf(base);
 }
-
-} // namespace
-
-namespace {
 
 // A term of a sum as its sign and its factors: -2 * a * b is (-1, {2, a, b}) with the -1 apart.
 struct SignedTerm {
@@ -346,7 +344,7 @@ SignedTerm Split(Expr term) {
     return t;
 }
 
-// Index(v, i) of a vector of three components.
+// e = Index(vector, *i).
 bool IsComponentOf(Expr e, Expr vector, int* i) {
     if (!e->Is(NodeKind::Index) || e->operand(0) != vector) {
         return false;
@@ -375,7 +373,8 @@ bool ExpressionEmitter::EmitHalfVectorSum(Expr e, Text* text) {
         for (int f = 0; f < 2; ++f) {
             const Expr component = o.factors[std::size_t(f)];
             const Expr scale = o.factors[std::size_t(1 - f)];
-            if (!scale->Is(NodeKind::Pow) || !scale->operand(1)->IsLiteral(Rational(-1, 2))) {
+            if (!scale->Is(NodeKind::Pow)
+                || !IsInverseLength(scale->operand(0), scale->operand(1))) {
                 continue;
             }
             const Expr wo = SquaredLengthOf(scale->operand(0));
@@ -430,8 +429,7 @@ ExpressionEmitter::Text ExpressionEmitter::EmitMul(Expr e) {
             continue;
         }
         if (f->Is(NodeKind::Pow) && IsNegative(f->operand(1))
-            && !(f->operand(1)->IsLiteral(Rational(-1, 2))
-                 && IsParameterSquaredLength(f->operand(0)))) {
+            && !IsInverseLength(f->operand(0), f->operand(1))) {
             const Rational power = symbolic::Negate(f->operand(1)->value());
             // A reciprocal used more than once: its base is computed once (the Pow node, not
             // the base, is what the use count saw).
@@ -458,7 +456,7 @@ ExpressionEmitter::Text ExpressionEmitter::EmitMul(Expr e) {
 }
 
 ExpressionEmitter::Text ExpressionEmitter::EmitPow(Expr base, const Expr& exponent) {
-    if (exponent->IsLiteral(Rational(-1, 2)) && IsParameterSquaredLength(base)) {
+    if (IsInverseLength(base, exponent)) {
         // normalize(wo) of a direction parameter, which its caller has usually normalized.
         return {"InverseLength(" + At(base, kConditional) + ")", kAtomic};
     }

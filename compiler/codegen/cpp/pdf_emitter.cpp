@@ -11,6 +11,35 @@ using symbolic::Expr;
 
 namespace {
 
+using Lookups = std::vector<std::pair<std::string, std::vector<Expr>>>; // table, warped u
+
+// The tables' lookups of preimage k of branch b: each table at its dimensions' preimage
+// uniforms, counted for the emitter.
+Lookups WarpLookups(const KernelBranch& b, std::size_t k, Scalarizer& scalars,
+                    ExpressionEmitter& emitter) {
+    Lookups lookups;
+    for (const KernelWarp& w : b.warps) {
+        std::vector<Expr> u;
+        for (int c = 0; c < w.count; ++c) {
+            u.push_back(Prepare(scalars.Scalar(
+                b.form.inverse.preimages[k].u[std::size_t(EngineIndex(b, w.dimension + c))])));
+            emitter.CountUses(u.back());
+        }
+        lookups.emplace_back(w.table, std::move(u));
+    }
+    return lookups;
+}
+
+// The product of the tables' densities: "image.PDF(Vec2{...})".
+std::string EmitLookups(const Lookups& lookups, ExpressionEmitter& emitter) {
+    std::string text;
+    for (const auto& [table, u] : lookups) {
+        text += (text.empty() ? "" : " * ") + CppName(table) + ".PDF(" + Pack(EmitAll(emitter, u))
+                + ")";
+    }
+    return text;
+}
+
 // With tables, term by term: each preimage that passes its guard adds its density times the
 
 // tables' densities at its warped uniforms (a lookup the expressions cannot hold).
@@ -22,7 +51,7 @@ void EmitPdfWithWarps(const StrategyKernel& s, Precision precision, std::string&
     Scalarizer scalars;
     struct Term {
         Expr guard, weight;
-        std::vector<std::pair<std::string, std::vector<Expr>>> lookups; // table, warped u
+        Lookups lookups;
     };
     std::vector<Term> terms;
     for (const KernelBranch& b : s.branches) {
@@ -35,15 +64,7 @@ void EmitPdfWithWarps(const StrategyKernel& s, Precision precision, std::string&
             }
             emitter.CountUses(t.guard);
             emitter.CountUses(t.weight);
-            for (const KernelWarp& w : b.warps) {
-                std::vector<Expr> u;
-                for (int c = 0; c < w.count; ++c) {
-                    u.push_back(Prepare(scalars.Scalar(b.form.inverse.preimages[k].u[std::size_t(
-                        EngineIndex(b, w.dimension + c))])));
-                    emitter.CountUses(u.back());
-                }
-                t.lookups.emplace_back(w.table, std::move(u));
-            }
+            t.lookups = WarpLookups(b, k, scalars, emitter);
             terms.push_back(std::move(t));
         }
     }
@@ -51,11 +72,7 @@ void EmitPdfWithWarps(const StrategyKernel& s, Precision precision, std::string&
     // poles of a latitude-longitude map), where the product would be 0 * inf.
     std::string body = "    Float pdf = 0;\n";
     for (const Term& t : terms) {
-        std::string lookups;
-        for (const auto& [table, u] : t.lookups) {
-            lookups += (lookups.empty() ? "" : " * ") + CppName(table) + ".PDF("
-                       + Pack(EmitAll(emitter, u)) + ")";
-        }
+        const std::string lookups = EmitLookups(t.lookups, emitter);
         const std::string weight = t.weight->IsLiteral(symbolic::Rational(1))
                                        ? std::string()
                                        : " * " + emitter.Emit(t.weight);
@@ -125,22 +142,7 @@ void EmitPdfOnSupport(const StrategyKernel& s, Precision precision, std::string&
     const Expr weight =
         Prepare(scalars.Scalar(symbolic::Mul(b->probability, b->form.densities.front())));
     emitter.CountUses(weight);
-    std::vector<std::pair<std::string, std::vector<Expr>>> lookups;
-    for (const KernelWarp& w : b->warps) {
-        std::vector<Expr> u;
-        for (int c = 0; c < w.count; ++c) {
-            u.push_back(
-                Prepare(scalars.Scalar(b->form.inverse.preimages.front()
-                                           .u[std::size_t(EngineIndex(*b, w.dimension + c))])));
-            emitter.CountUses(u.back());
-        }
-        lookups.emplace_back(w.table, std::move(u));
-    }
-    std::string density;
-    for (const auto& [table, u] : lookups) {
-        density += (density.empty() ? "" : " * ") + CppName(table) + ".PDF("
-                   + Pack(EmitAll(emitter, u)) + ")";
-    }
+    const std::string density = EmitLookups(WarpLookups(*b, 0, scalars, emitter), emitter);
     const std::string factor =
         weight->IsLiteral(symbolic::Rational(1)) ? std::string() : " * " + emitter.Emit(weight);
     // As in NAMEPDF: a table's 0 is the term's 0 where the map's density is unbounded.
