@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 namespace aether::kernel {
 
@@ -75,9 +76,9 @@ inline T InverseLength(T s) {
     constexpr T kUnitBand = 4 * std::numeric_limits<T>::epsilon();
     return std::abs(s - T(1)) <= kUnitBand ? T(1) : T(1) / SafeSqrt(s);
 }
-// |v|^2 - 1 for a vector of length about 1, the largest component's square first by fma (its
-// product exact, one rounding at the scale of |v_max^2 - 1|): the rounding of a unit vector's
-// length, which |v|^2 - 1 in plain arithmetic loses entirely (it rounds to 0 or to an ulp).
+// |v|^2 - 1 for a vector of length about 1, the largest component's square first by fma (the
+// products exact, each partial sum rounded at the scale of |v_max^2 - 1|): the rounding of a
+// unit vector's length, which |v|^2 - 1 in plain arithmetic loses (it rounds to 0 or an ulp).
 template <class T>
 inline T UnitExcess(T a, T b, T c) {
     if (std::abs(b) > std::abs(a) && std::abs(b) >= std::abs(c)) {
