@@ -33,15 +33,8 @@ Vec3f UniformSphere(Vec2f u) {
     return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
-// A triangle's point from its barycentrics is closer to the surface than o + t d.
-Vec3f HitPoint(const rt::SurfaceHit& hit, const rt::Ray& ray) {
-    return hit.kind == rt::SurfaceHit::Kind::Triangle
-               ? hit.p0 * (1 - hit.b1 - hit.b2) + hit.p1 * hit.b1 + hit.p2 * hit.b2
-               : ray.o + ray.d * hit.t;
-}
-
 // Radiance the surface at `hit` emits in direction w.
-Rgb Emitted(const rt::RenderScene& scene, const rt::SurfaceHit& hit, Vec3f w) {
+Rgb Emitted(const rt::RenderScene& scene, const rt::SurfaceRecord& hit, Vec3f w) {
     if (hit.emitter < 0) {
         return Rgb(0);
     }
@@ -95,7 +88,8 @@ float ConeDensity(const rt::Sphere& sphere, float cosMax, Vec3f p, Vec3f x) {
 
 // The density per unit area with which emitter sampling from p picks the emitter point x that
 // a ray found.
-float SurfaceLightPdf(const rt::RenderScene& scene, const rt::SurfaceHit& hit, Vec3f p, Vec3f x) {
+float SurfaceLightPdf(const rt::RenderScene& scene, const rt::SurfaceRecord& hit, Vec3f p,
+                      Vec3f x) {
     if (const std::optional<rt::Sphere> sphere = scene.raycaster.SphereShape(hit.shape)) {
         const float cosMax = ConeCosMax(*sphere, p);
         if (cosMax >= 0) {
@@ -123,7 +117,7 @@ float RouletteProbability(int depth, Rgb beta) {
 // One emitter sample for the vertex at p: its contribution divided by the throughput, already
 // weighted against the BSDF sample that continues the path with probability q.
 template <class Rays>
-Rgb SampleEmitter(Rays& rays, const rt::RenderScene& scene, Vec3f p, const rt::SurfaceHit& at,
+Rgb SampleEmitter(Rays& rays, const rt::RenderScene& scene, Vec3f p, const rt::SurfaceRecord& at,
                   const rt::Bsdf& bsdf, Vec3f wo, float q, rt::Sampler& sampler) {
     const rt::EmitterTable& table = scene.emitterTable;
     float pmf = 0;
@@ -166,7 +160,7 @@ Rgb SampleEmitter(Rays& rays, const rt::RenderScene& scene, Vec3f p, const rt::S
         pl = light.Position();
         le = light.Intensity();
     } else {
-        rt::SurfaceHit light;
+        rt::SurfaceRecord light;
         if (e.sphere) {
             const rt::Sphere sphere = *scene.raycaster.SphereShape(e.shape);
             const float cosMax = ConeCosMax(sphere, p);
@@ -178,8 +172,7 @@ Rgb SampleEmitter(Rays& rays, const rt::RenderScene& scene, Vec3f p, const rt::S
             // Uniform in area: the square root folds the unit square onto the triangle.
             const float s = std::sqrt(u.x);
             const float b1 = 1 - s, b2 = u.y * s;
-            light = scene.raycaster.TriangleSurface(e.shape, e.primitive, b1, b2);
-            pl = light.p0 * (1 - b1 - b2) + light.p1 * b1 + light.p2 * b2;
+            pl = scene.raycaster.TriangleSurface(e.shape, e.primitive, b1, b2, &light);
             lightPdf = pmf / e.area;
         }
         nl = light.ng;
@@ -221,22 +214,24 @@ Rgb Radiance(Rays& rays, const rt::RenderScene& scene, int maxDepth, Vec2f pFilm
     const rt::CameraRay cameraRay = camera.GenerateRay(raster, lens);
     rt::Ray ray{cameraRay.o, cameraRay.d, cameraRay.tMin, cameraRay.tMax};
     rays.Closest();
-    std::optional<rt::SurfaceHit> hit = scene.raycaster.Intersect(ray);
-    if (!hit) {
+    // The record of the surface a ray found and the point (from the triangle's corners, closer
+    // to the surface than o + t d).
+    rt::SurfaceRecord hit;
+    Vec3f p;
+    if (!scene.raycaster.Intersect(ray, &hit, &p)) {
         return environment ? rt::EnvironmentLe(scene.emitters, ray.d) : Rgb(0);
     }
     // Emitters seen directly have no other strategy: their weight is 1.
-    Vec3f p = ray.o + ray.d * hit->t;
-    Rgb L = Emitted(scene, *hit, -ray.d);
+    Rgb L = Emitted(scene, hit, -ray.d);
     Rgb beta(1);
     // depth: the segments from the camera to the current vertex p.
-    for (int depth = 1; depth < segments && hit->material >= 0; ++depth) {
+    for (int depth = 1; depth < segments && hit.material >= 0; ++depth) {
         rt::BsdfScratch scratch; // untextured materials are not copied
         const rt::Bsdf& bsdf =
-            scene.materials[static_cast<size_t>(hit->material)].AtOrShared(hit->uv, scratch);
-        const Vec3f wo = hit->shading.ToLocal(-ray.d);
+            scene.materials[static_cast<size_t>(hit.material)].AtOrShared(hit.uv, scratch);
+        const Vec3f wo = hit.shading.ToLocal(-ray.d);
         const float q = RouletteProbability(depth, beta);
-        L += beta * SampleEmitter(rays, scene, p, *hit, bsdf, wo, q, sampler);
+        L += beta * SampleEmitter(rays, scene, p, hit, bsdf, wo, q, sampler);
 
         if (q < 1 && !(sampler.Get1D() < q)) {
             break;
@@ -248,11 +243,11 @@ Rgb Radiance(Rays& rays, const rt::RenderScene& scene, int maxDepth, Vec2f pFilm
         beta *= s->weight * (1 / q);
         // Per unit solid angle; a Dirac lobe's direction no emitter sample can find.
         const float bsdfPdf = q * s->pdf;
-        const Vec3f w = hit->shading.ToWorld(s->wi);
-        ray = {OffsetRayOrigin(p, rt::PointError(p), hit->ng, w), w};
+        const Vec3f w = hit.shading.ToWorld(s->wi);
+        ray = {OffsetRayOrigin(p, rt::PointError(p), hit.ng, w), w};
         rays.Closest();
-        hit = scene.raycaster.Intersect(ray);
-        if (!hit) {
+        Vec3f next;
+        if (!scene.raycaster.Intersect(ray, &hit, &next)) {
             if (environment) {
                 const float weight =
                     s->delta ? 1.0f
@@ -261,19 +256,18 @@ Rgb Radiance(Rays& rays, const rt::RenderScene& scene, int maxDepth, Vec2f pFilm
             }
             break;
         }
-        const Vec3f next = HitPoint(*hit, ray);
         const Vec3f d = next - p;
         const float dist2 = rt::LengthSquared(d);
-        const float jacobian = dist2 > 0 ? rt::AbsDot(hit->ng, w) / dist2 : 0.0f;
+        const float jacobian = dist2 > 0 ? rt::AbsDot(hit.ng, w) / dist2 : 0.0f;
         if (!(jacobian > 0)) {
             break;
         }
-        if (hit->emitter >= 0) {
+        if (hit.emitter >= 0) {
             const float weight = s->delta
                                      ? 1.0f
                                      : rt::PowerHeuristic(1, bsdfPdf * jacobian, 1,
-                                                          SurfaceLightPdf(scene, *hit, p, next));
-            L += beta * Emitted(scene, *hit, -w) * weight;
+                                                          SurfaceLightPdf(scene, hit, p, next));
+            L += beta * Emitted(scene, hit, -w) * weight;
         }
         p = next;
     }

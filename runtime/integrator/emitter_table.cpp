@@ -81,13 +81,6 @@ EmitterTable::EmitterTable(
     table_.emplace(std::span<const float>(weights));
 }
 
-std::optional<int> EmitterTable::Sample(float u, float* pmf) const {
-    if (!table_) {
-        return std::nullopt;
-    }
-    return table_->SampleDiscrete(u, pmf);
-}
-
 float EmitterTable::ShapePMF(int shape, uint32_t primitive) const {
     if (!table_ || shape < 0 || static_cast<size_t>(shape) >= shapeFirstEntry_.size()) {
         return 0;

@@ -34,8 +34,14 @@ public:
                  const std::vector<std::optional<EnvironmentDistribution>>& environments);
 
     bool Empty() const { return entries_.empty(); }
-    // An entry and its probability, none without emitters.
-    std::optional<int> Sample(float u, float* pmf) const;
+    // An entry and its probability, none without emitters. Inline: returned from a call, the
+    // optional goes through memory in two narrow stores and one wide load, which stalls.
+    std::optional<int> Sample(float u, float* pmf) const {
+        if (!table_) {
+            return std::nullopt;
+        }
+        return table_->SampleDiscrete(u, pmf);
+    }
     const EmissivePrimitive& Entry(int i) const { return entries_[static_cast<size_t>(i)]; }
     // The probability of picking the entry of triangle `primitive` of `shape` (0 for a shape that
     // does not emit); of the environment emitter `emitter` for Environment().

@@ -78,17 +78,12 @@ float SphereConePdf(const Sphere& sphere, Vec3f p, Vec3f x, Vec3f n) {
     return cosLight / (2 * kPi * (1 - cosMax) * d2);
 }
 
-// Fills v in place (vertices live in the arena; building one and copying it costs as much).
+// A surface vertex from a record built elsewhere (a sphere emitter's point, which is rare:
+// rays and triangle samples write their records in place).
 void SetSurfaceVertex(Vertex& v, const SurfaceHit& hit, Vec3f p) {
+    static_cast<SurfaceRecord&>(v) = hit;
     v.kind = Vertex::Kind::Surface;
     v.p = p;
-    v.ng = hit.ng;
-    v.shading = hit.shading;
-    v.uv = hit.uv;
-    v.material = hit.material;
-    v.emitter = hit.emitter;
-    v.shape = hit.shape;
-    v.primitive = hit.primitive;
 }
 
 Vertex EnvironmentVertex(Vec3f w) {
@@ -309,10 +304,9 @@ bool Path::SampleSensorDirection(int i, PathNode& node) {
     const Vec2f raster{static_cast<float>(slot.x) + jitter.x,
                        static_cast<float>(slot.y) + jitter.y};
     const CameraRay ray = context_->scene->camera.GenerateRay(raster, VertexAt(0).uv);
-    const std::optional<SurfaceHit> hit =
-        context_->scene->raycaster.Intersect({ray.o, ray.d, ray.tMin, ray.tMax});
-    if (hit) {
-        SetSurfaceVertex(node.vertex, *hit, ray.o + ray.d * hit->t);
+    Vertex& v = node.vertex;
+    if (context_->scene->raycaster.Intersect({ray.o, ray.d, ray.tMin, ray.tMax}, &v, &v.p)) {
+        v.kind = Vertex::Kind::Surface;
         node.wo = Backwards(VertexAt(0), node.vertex);
     } else if (!context_->scene->emitterTable.Environments().empty()) {
         node.vertex = EnvironmentVertex(ray.d);
@@ -329,13 +323,8 @@ bool Path::SampleSensorDirection(int i, PathNode& node) {
 bool Path::Trace(int from, Vec3f w, Vertex* v) const {
     const Vertex& a = VertexAt(from);
     const Ray ray{OffsetRayOrigin(a.p, PointError(a.p), a.ng, w), w};
-    const std::optional<SurfaceHit> hit = context_->scene->raycaster.Intersect(ray);
-    if (hit) {
-        const Vec3f p =
-            hit->kind == SurfaceHit::Kind::Triangle
-                ? hit->p0 * (1 - hit->b1 - hit->b2) + hit->p1 * hit->b1 + hit->p2 * hit->b2
-                : ray.o + ray.d * hit->t;
-        SetSurfaceVertex(*v, *hit, p);
+    if (context_->scene->raycaster.Intersect(ray, v, &v->p)) {
+        v->kind = Vertex::Kind::Surface;
         return true;
     }
     if (!context_->scene->emitterTable.Environments().empty()) {
@@ -475,8 +464,8 @@ bool Path::SampleEmitterDirect(int i, PathNode& node) {
         // Uniform in area: the square root folds the unit square onto the triangle.
         const float s = std::sqrt(u.x);
         const float b1 = 1 - s, b2 = u.y * s;
-        const SurfaceHit hit = scene.raycaster.TriangleSurface(e.shape, e.primitive, b1, b2);
-        SetSurfaceVertex(next, hit, hit.p0 * (1 - b1 - b2) + hit.p1 * b1 + hit.p2 * b2);
+        next.p = scene.raycaster.TriangleSurface(e.shape, e.primitive, b1, b2, &next);
+        next.kind = Vertex::Kind::Surface;
         // AreaDensity(shape, primitive), which DensityAt evaluates, from what is at hand.
         pdf = e.area > 0 ? pmf / e.area : 0.0f;
         evaluated = true;

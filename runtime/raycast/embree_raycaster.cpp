@@ -31,20 +31,21 @@ const char* ErrorName(RTCError code) {
     return "unrecognized error";
 }
 
-RTCRay ToEmbree(const Ray& ray) {
-    RTCRay r{};
+// Fills Embree's ray in place: built as a local and copied, its narrowly written members are
+// read back as vectors, which stalls on every ray.
+void ToEmbree(const Ray& ray, RTCRay& r) {
     r.org_x = ray.o.x;
     r.org_y = ray.o.y;
     r.org_z = ray.o.z;
+    r.tnear = ray.tMin;
     r.dir_x = ray.d.x;
     r.dir_y = ray.d.y;
     r.dir_z = ray.d.z;
-    r.tnear = ray.tMin;
+    r.time = 0;
     r.tfar = ray.tMax;
     r.mask = ~0u;
+    r.id = 0;
     r.flags = 0;
-    r.time = 0;
-    return r;
 }
 
 // The nearest root of |o + t d - c|^2 = r^2 in (tMin, tMax), in double precision: float loses
@@ -227,23 +228,28 @@ void EmbreeRaycaster::Commit() {
     committed_ = true;
 }
 
-std::optional<RayHit> EmbreeRaycaster::Intersect(const Ray& ray) const {
+bool EmbreeRaycaster::Intersect(const Ray& ray, RayHit* hit) const {
     if (!committed_) {
         throw EmbreeError("Intersect() called before Commit()");
     }
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    RTCRayHit rayHit{};
-    rayHit.ray = ToEmbree(ray);
+    RTCRayHit rayHit;
+    ToEmbree(ray, rayHit.ray);
     rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rayHit.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rayHit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene_, &context, &rayHit);
     if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
-        return std::nullopt;
+        return false;
     }
-    return RayHit{rayHit.ray.tfar,   rayHit.hit.u,
-                  rayHit.hit.v,      rayHit.hit.geomID,
-                  rayHit.hit.primID, {rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z}};
+    hit->t = rayHit.ray.tfar;
+    hit->b1 = rayHit.hit.u;
+    hit->b2 = rayHit.hit.v;
+    hit->geometryId = rayHit.hit.geomID;
+    hit->primitiveId = rayHit.hit.primID;
+    hit->ng = {rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z};
+    return true;
 }
 
 bool EmbreeRaycaster::Occluded(const Ray& ray) const {
@@ -252,7 +258,8 @@ bool EmbreeRaycaster::Occluded(const Ray& ray) const {
     }
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    RTCRay r = ToEmbree(ray);
+    RTCRay r;
+    ToEmbree(ray, r);
     rtcOccluded1(scene_, &context, &r);
     // Embree marks an occluded ray by setting tfar to -inf.
     return r.tfar < 0.0f;

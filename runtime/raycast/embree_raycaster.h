@@ -69,7 +69,12 @@ public:
     // Builds the acceleration structure; queries are valid only after it.
     void Commit();
 
-    std::optional<RayHit> Intersect(const Ray& ray) const;
+    // The nearest hit, written into *hit; false (and *hit untouched) for none.
+    bool Intersect(const Ray& ray, RayHit* hit) const;
+    std::optional<RayHit> Intersect(const Ray& ray) const {
+        RayHit hit;
+        return Intersect(ray, &hit) ? std::optional<RayHit>(hit) : std::nullopt;
+    }
     bool Occluded(const Ray& ray) const;
 
 private:

@@ -137,24 +137,47 @@ bool SceneRaycaster::Occluded(const Ray& ray) const {
 }
 
 std::optional<SurfaceHit> SceneRaycaster::Intersect(const Ray& ray) const {
-    const std::optional<RayHit> hit = raycaster_.Intersect(ray);
-    if (!hit) {
+    RayHit h;
+    if (!raycaster_.Intersect(ray, &h)) {
         return std::nullopt;
     }
-    SurfaceHit s = Record(geometries_[hit->geometryId], hit->primitiveId, hit->b1, hit->b2,
-                          Normalize(hit->ng));
-    s.t = hit->t;
-    return s;
+    // Only a sphere's record reads the normal Embree reports (a triangle's comes with its mesh).
+    const Geometry& g = geometries_[h.geometryId];
+    SurfaceHit hit = Hit(g, h.primitiveId, h.b1, h.b2, g.mesh < 0 ? Normalize(h.ng) : Vec3f{});
+    hit.t = h.t;
+    return hit;
+}
+
+bool SceneRaycaster::Intersect(const Ray& ray, SurfaceRecord* record, Vec3f* p) const {
+    RayHit h;
+    if (!raycaster_.Intersect(ray, &h)) {
+        return false;
+    }
+    const Geometry& g = geometries_[h.geometryId];
+    if (g.mesh < 0) {
+        Record(g, h.primitiveId, 0, 0, Normalize(h.ng), *record);
+        *p = ray.o + ray.d * h.t;
+    } else {
+        Record(g, h.primitiveId, h.b1, h.b2, {}, *record);
+        *p = TrianglePoint(g, h.primitiveId, h.b1, h.b2);
+    }
+    return true;
 }
 
 SurfaceHit SceneRaycaster::TriangleSurface(int shape, uint32_t primitive, float b1,
                                            float b2) const {
-    return Record(geometries_[shapeGeometry_.at(static_cast<size_t>(shape))], primitive, b1, b2,
-                  {});
+    return Hit(geometries_[shapeGeometry_.at(static_cast<size_t>(shape))], primitive, b1, b2, {});
+}
+
+Vec3f SceneRaycaster::TriangleSurface(int shape, uint32_t primitive, float b1, float b2,
+                                      SurfaceRecord* record) const {
+    const Geometry& g = geometries_[shapeGeometry_.at(static_cast<size_t>(shape))];
+    Record(g, primitive, b1, b2, {}, *record);
+    return TrianglePoint(g, primitive, b1, b2);
 }
 
 SurfaceHit SceneRaycaster::SphereSurface(int shape, Vec3f n) const {
-    return Record(geometries_[shapeGeometry_.at(static_cast<size_t>(shape))], 0, 0, 0, n);
+    return Hit(geometries_[shapeGeometry_.at(static_cast<size_t>(shape))], 0, 0, 0, n);
 }
 
 std::optional<Sphere> SceneRaycaster::SphereShape(int shape) const {
@@ -162,10 +185,38 @@ std::optional<Sphere> SceneRaycaster::SphereShape(int shape) const {
     return g.mesh < 0 ? std::optional<Sphere>(g.sphere) : std::nullopt;
 }
 
-SurfaceHit SceneRaycaster::Record(const Geometry& g, uint32_t primitive, float b1, float b2,
-                                  Vec3f sphereNormal) const {
-    // Every member is given in one aggregate per kind: a default-constructed record would be
-    // cleared first, which costs as much as a quarter of this function.
+SurfaceHit SceneRaycaster::Hit(const Geometry& g, uint32_t primitive, float b1, float b2,
+                               Vec3f sphereNormal) const {
+    SurfaceHit hit;
+    Record(g, primitive, b1, b2, sphereNormal, hit);
+    if (g.mesh < 0) {
+        hit.kind = SurfaceHit::Kind::Sphere;
+        hit.center = g.sphere.center;
+        hit.radius = g.sphere.radius;
+        return hit;
+    }
+    const TriangleMesh& mesh = meshes_[static_cast<size_t>(g.mesh)];
+    const Triangle& tri = mesh.triangles[primitive];
+    hit.p0 = mesh.positions[tri.v0];
+    hit.p1 = mesh.positions[tri.v1];
+    hit.p2 = mesh.positions[tri.v2];
+    hit.b1 = b1;
+    hit.b2 = b2;
+    return hit;
+}
+
+Vec3f SceneRaycaster::TrianglePoint(const Geometry& g, uint32_t primitive, float b1,
+                                    float b2) const {
+    const TriangleMesh& mesh = meshes_[static_cast<size_t>(g.mesh)];
+    const Triangle& tri = mesh.triangles[primitive];
+    return mesh.positions[tri.v0] * (1 - b1 - b2) + mesh.positions[tri.v1] * b1
+           + mesh.positions[tri.v2] * b2;
+}
+
+void SceneRaycaster::Record(const Geometry& g, uint32_t primitive, float b1, float b2,
+                            Vec3f sphereNormal, SurfaceRecord& out) const {
+    // Every member is given in one aggregate, written where the caller keeps it (see
+    // SurfaceRecord): a default-constructed record would be cleared first.
     if (g.mesh < 0) {
         const Vec3f n = sphereNormal;
         const Vec3f ng = g.flipNormals ? -n : n;
@@ -175,52 +226,22 @@ SurfaceHit SceneRaycaster::Record(const Geometry& g, uint32_t primitive, float b
                            / (2 * std::numbers::pi_v<float>),
                        std::acos(std::clamp(n.z, -1.0f, 1.0f)) / std::numbers::pi_v<float>};
         // dp/du runs along the azimuth.
-        return {SurfaceHit::Kind::Sphere,
-                0,
-                {},
-                {},
-                {},
-                g.sphere.center,
-                g.sphere.radius,
-                0,
-                0,
-                ng,
-                FrameAlong(ng, {-n.y, n.x, 0}),
-                uv,
-                g.shape,
-                g.material,
-                g.emitter,
-                primitive};
+        out = {ng, FrameAlong(ng, {-n.y, n.x, 0}), uv, g.shape, g.material, g.emitter, primitive};
+        return;
     }
     const TriangleMesh& mesh = meshes_[static_cast<size_t>(g.mesh)];
     const Triangle& tri = mesh.triangles[primitive];
-    const Vec3f p0 = mesh.positions[tri.v0], p1 = mesh.positions[tri.v1],
-                p2 = mesh.positions[tri.v2];
     const float b0 = 1 - b1 - b2;
     const auto [uv0, uv1, uv2] = CornerUvs(mesh, tri);
     const Vec2f uv = uv0 * b0 + uv1 * b1 + uv2 * b2;
-    const auto record = [&](const Frame& shading, Vec3f ng) {
-        return SurfaceHit{SurfaceHit::Kind::Triangle,
-                          0,
-                          p0,
-                          p1,
-                          p2,
-                          {},
-                          0,
-                          b1,
-                          b2,
-                          ng,
-                          shading,
-                          uv,
-                          g.shape,
-                          g.material,
-                          g.emitter,
-                          primitive};
-    };
     const std::vector<FlatTriangle>& flat = flatFrames_[static_cast<size_t>(g.mesh)];
     if (!flat.empty()) {
-        return record(flat[primitive].shading, flat[primitive].ng);
+        const FlatTriangle& f = flat[primitive];
+        out = {f.ng, f.shading, uv, g.shape, g.material, g.emitter, primitive};
+        return;
     }
+    const Vec3f p0 = mesh.positions[tri.v0], p1 = mesh.positions[tri.v1],
+                p2 = mesh.positions[tri.v2];
     const Vec3f ng = Normalize(Cross(p1 - p0, p2 - p0));
     Vec3f ns = ng;
     if (!mesh.normals.empty()) {
@@ -230,7 +251,10 @@ SurfaceHit SceneRaycaster::Record(const Geometry& g, uint32_t primitive, float b
             ns = Normalize(n);
         }
     }
-    return record(FrameAlong(ns, TriangleDpdu(p0, p1, p2, uv0, uv1, uv2)), ng);
+    out = {ng,         FrameAlong(ns, TriangleDpdu(p0, p1, p2, uv0, uv1, uv2)),
+           uv,         g.shape,
+           g.material, g.emitter,
+           primitive};
 }
 
 } // namespace aether::rt

@@ -18,14 +18,11 @@
 
 namespace aether::rt {
 
-struct SurfaceHit {
-    enum class Kind : uint8_t { Triangle, Sphere };
-    Kind kind = Kind::Triangle;
-    float t = 0;
-    Vec3f p0, p1, p2;       // world-space triangle vertices (triangles)
-    Vec3f center;           // sphere
-    float radius = 0;       // sphere
-    float b1 = 0, b2 = 0;   // barycentrics of the hit for vertices 1 and 2 (triangles)
+// What is at a surface point and the same over the locally flat patch around it: what
+// densities and BSDFs read there. Path vertices are one, so that a ray cast writes its record
+// where the vertex lives (a record built elsewhere and copied is read back as vectors before
+// its narrow stores have landed, which stalls).
+struct SurfaceRecord {
     Vec3f ng;               // unit geometric normal on the shape's front side
     Frame shading;          // around the interpolated vertex normal (ng without normals),
                             // its s axis along dp/du
@@ -36,6 +33,17 @@ struct SurfaceHit {
     uint32_t primitive = 0; // triangle index within the shape's mesh
 };
 
+// A record with the geometry it was found on.
+struct SurfaceHit : SurfaceRecord {
+    enum class Kind : uint8_t { Triangle, Sphere };
+    Kind kind = Kind::Triangle;
+    float t = 0;
+    Vec3f p0, p1, p2;     // world-space triangle vertices (triangles)
+    Vec3f center;         // sphere
+    float radius = 0;     // sphere
+    float b1 = 0, b2 = 0; // barycentrics of the hit for vertices 1 and 2 (triangles)
+};
+
 class SceneRaycaster {
 public:
     // Reads every shape's mesh and builds the acceleration structure; throws SceneError for a
@@ -43,13 +51,23 @@ public:
     explicit SceneRaycaster(const SceneDescription& scene);
 
     // Safe to call from many threads at once; neither query allocates.
+    // The nearest hit's record, written into *hit (where the caller keeps it: a record
+    // returned and copied is read back as vectors before its narrow stores land, which
+    // stalls); false, and *hit untouched, for none.
     std::optional<SurfaceHit> Intersect(const Ray& ray) const;
+    // The same for the hot paths: the nearest hit's record written into *record and its point
+    // into *p (on a triangle the combination of its corners by the barycentrics, which is
+    // closer to the surface than o + t d; on a sphere o + t d); false for none.
+    bool Intersect(const Ray& ray, SurfaceRecord* record, Vec3f* p) const;
     bool Occluded(const Ray& ray) const;
 
     // The record of a point that was not found by a ray (a sampled point on an emitter): on
     // triangle `primitive` of a mesh shape at barycentrics (b1, b2), or on a sphere shape where
     // its outward unit normal is n. t is 0.
     SurfaceHit TriangleSurface(int shape, uint32_t primitive, float b1, float b2) const;
+    // The same record written into *record; returns the point (the corners' combination).
+    Vec3f TriangleSurface(int shape, uint32_t primitive, float b1, float b2,
+                          SurfaceRecord* record) const;
     SurfaceHit SphereSurface(int shape, Vec3f n) const;
     // The world-space sphere of a sphere shape, none for a mesh.
     std::optional<Sphere> SphereShape(int shape) const;
@@ -70,8 +88,15 @@ private:
         Sphere sphere;
     };
 
-    SurfaceHit Record(const Geometry& g, uint32_t primitive, float b1, float b2,
-                      Vec3f sphereNormal) const;
+    // The record at a point of g: on triangle `primitive` at barycentrics (b1, b2), or on the
+    // sphere where its outward unit normal is sphereNormal.
+    void Record(const Geometry& g, uint32_t primitive, float b1, float b2, Vec3f sphereNormal,
+                SurfaceRecord& out) const;
+    // The record with its geometry.
+    SurfaceHit Hit(const Geometry& g, uint32_t primitive, float b1, float b2,
+                   Vec3f sphereNormal) const;
+    // The point of triangle `primitive` of g's mesh at barycentrics (b1, b2).
+    Vec3f TrianglePoint(const Geometry& g, uint32_t primitive, float b1, float b2) const;
 
     EmbreeRaycaster raycaster_;
     std::vector<TriangleMesh> meshes_;

@@ -49,11 +49,12 @@ inline Vec3f OffsetRayOrigin(Vec3f p, Vec3f pError, Vec3f n, Vec3f w) {
     if (!(length2 > 0)) {
         return p;
     }
-    const Vec3f nUnit = n * (1 / std::sqrt(length2));
-    const float d = Dot(Abs(nUnit), pError);
+    // The unit normal times the error's extent along it, (n / |n|) (|n| / |n| · pError), is
+    // n (|n| · pError) / |n|²: one division, no square root (this runs for every ray).
+    const float d = Dot(Abs(n), pError) / length2;
     // A direction in the tangent plane (w · n = 0) leaves on the front, as in pbrt-v4: both
     // ends of a connection along a plane then sit on the same side of it.
-    const Vec3f offset = nUnit * (Dot(w, nUnit) < 0 ? -d : d);
+    const Vec3f offset = n * (Dot(w, n) < 0 ? -d : d);
     Vec3f po = p + offset;
     // Rounding the sum could land back on the surface; step one ulp further outwards.
     po.x = detail::RoundAway(po.x, offset.x);

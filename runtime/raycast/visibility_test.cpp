@@ -83,6 +83,15 @@ TEST_CASE("the ray origin moves off the surface to the side the ray leaves", "[r
     CHECK(up.x == p.x); // nothing moves across the normal
     CHECK(up.z == p.z);
     CHECK(OffsetRayOrigin(p, PointError(p), {0, 0, 0}, n) == p);
+    // The normal's length does not matter. Tilted 45 degrees, the error's extent along it is
+    // (|nx| + |ny|) e = sqrt(2) e for the unit normal, which moves x and y by e = 2^-17 · 1000
+    // each (at x = y = 0, where a float resolves that exactly).
+    const Vec3f q{0, 0, -1000};
+    const Vec3f tilted = OffsetRayOrigin(q, PointError(q), {3, 3, 0}, {0, 1, 0});
+    CHECK(tilted.x == Approx(1000 * 0x1p-17f).epsilon(1e-5));
+    CHECK(tilted.y == tilted.x);
+    CHECK(tilted.z == q.z);
+    CHECK(OffsetRayOrigin(p, PointError(p), n * 4.0f, {0.3f, 1, 0}) == up);
 }
 
 TEST_CASE("connections along and grazing a plane or through a blocker", "[raycast]") {

@@ -79,11 +79,19 @@ public:
     void StartPixelSample(int x, int y, uint32_t sampleIndex) {
         std::visit([&](auto& s) { s.StartPixelSample(x, y, sampleIndex); }, sampler_);
     }
+    // Branches rather than std::visit: GCC calls a visit's table out of line, and these run
+    // several times per path vertex.
     float Get1D() {
-        return std::visit([](auto& s) { return s.Get1D(); }, sampler_);
+        if (auto* independent = std::get_if<IndependentSampler>(&sampler_)) {
+            return independent->Get1D();
+        }
+        return std::get_if<SobolSampler>(&sampler_)->Get1D();
     }
     Vec2f Get2D() {
-        return std::visit([](auto& s) { return s.Get2D(); }, sampler_);
+        if (auto* independent = std::get_if<IndependentSampler>(&sampler_)) {
+            return independent->Get2D();
+        }
+        return std::get_if<SobolSampler>(&sampler_)->Get2D();
     }
 
 private:
