@@ -51,13 +51,12 @@ public:
     explicit SceneRaycaster(const SceneDescription& scene);
 
     // Safe to call from many threads at once; neither query allocates.
-    // The nearest hit's record, written into *hit (where the caller keeps it: a record
-    // returned and copied is read back as vectors before its narrow stores land, which
-    // stalls); false, and *hit untouched, for none.
+    // The nearest hit with its geometry, none for a miss.
     std::optional<SurfaceHit> Intersect(const Ray& ray) const;
-    // The same for the hot paths: the nearest hit's record written into *record and its point
-    // into *p (on a triangle the combination of its corners by the barycentrics, which is
-    // closer to the surface than o + t d; on a sphere o + t d); false for none.
+    // The same for hot paths, which keep the record where they use it (see SurfaceRecord):
+    // the nearest hit's record written into *record and its point into *p (on a triangle the
+    // corners' combination by the barycentrics, closer to the surface than o + t d; on a
+    // sphere o + t d); false, with neither written, for a miss.
     bool Intersect(const Ray& ray, SurfaceRecord* record, Vec3f* p) const;
     bool Occluded(const Ray& ray) const;
 
@@ -65,10 +64,11 @@ public:
     // triangle `primitive` of a mesh shape at barycentrics (b1, b2), or on a sphere shape where
     // its outward unit normal is n. t is 0.
     SurfaceHit TriangleSurface(int shape, uint32_t primitive, float b1, float b2) const;
-    // The same record written into *record; returns the point (the corners' combination).
+    SurfaceHit SphereSurface(int shape, Vec3f n) const;
+    // TriangleSurface's record written into *record; returns the point (the corners'
+    // combination by the barycentrics).
     Vec3f TriangleSurface(int shape, uint32_t primitive, float b1, float b2,
                           SurfaceRecord* record) const;
-    SurfaceHit SphereSurface(int shape, Vec3f n) const;
     // The world-space sphere of a sphere shape, none for a mesh.
     std::optional<Sphere> SphereShape(int shape) const;
 
@@ -88,8 +88,8 @@ private:
         Sphere sphere;
     };
 
-    // The record at a point of g: on triangle `primitive` at barycentrics (b1, b2), or on the
-    // sphere where its outward unit normal is sphereNormal.
+    // The record at a point of g, written into `out`: on triangle `primitive` at barycentrics
+    // (b1, b2), or on the sphere where its outward unit normal is sphereNormal.
     void Record(const Geometry& g, uint32_t primitive, float b1, float b2, Vec3f sphereNormal,
                 SurfaceRecord& out) const;
     // The record with its geometry.
