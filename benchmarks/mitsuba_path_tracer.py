@@ -132,6 +132,8 @@ def run_bench(args, threads, spp, integrators, out_dir):
     cmd = [args.bench, "--scene", args.scene, "--resolution", args.resolution, "--spp", str(spp),
            "--max-depth", str(args.max_depth), "--threads", str(threads), "--repetitions", "1",
            "--integrators", ",".join(integrators), "--write", out_dir]
+    if args.fast_traversal:
+        cmd.append("--fast-traversal")
     result = subprocess.run(cmd, capture_output=True, text=True)
     if result.returncode != 0:
         sys.exit("%s failed (%d):\n%s%s" % (args.bench, result.returncode, result.stdout,
@@ -152,6 +154,8 @@ def run_aethc(args, threads, spp, out_dir):
     cmd = [args.aethc, "render", args.integrator, "--scene", args.scene, "--spp", str(spp),
            "--max-depth", str(args.max_depth), "--threads", str(threads),
            "--resolution", args.resolution, "-o", out]
+    if args.fast_traversal:
+        cmd.append("--fast-traversal")
     result = subprocess.run(cmd, capture_output=True, text=True)
     if result.returncode != 0:
         sys.exit("aethc render failed (%d):\n%s%s" % (result.returncode, result.stdout,
@@ -286,6 +290,9 @@ def parse(argv):
                                                         "bench_path_tracer"),
                         help="bench_path_tracer binary ('' to skip)")
     parser.add_argument("--aethc", help="also time `aethc render` of --integrator")
+    parser.add_argument("--fast-traversal", action="store_true",
+                        help="Aether with Embree's fast traversal, the one Mitsuba 3 uses "
+                             "(default: Aether's robust one)")
     parser.add_argument("--integrator", default=os.path.join(ROOT, "examples", "integrators",
                                                              "path.aeth"))
     # Internal: one Mitsuba measurement (see worker()).

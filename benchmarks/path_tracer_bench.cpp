@@ -9,13 +9,15 @@
 //   bench_path_tracer [--scene FILE] [--resolution WxH] [--spp N] [--max-depth D]
 //                     [--threads 1,2] [--repetitions R] [--sampler sobol|independent]
 //                     [--integrators generated,hand-written] [--reference REF.exr]
-//                     [--write DIR] [--rays]
+//                     [--write DIR] [--rays] [--fast-traversal]
 //
 // Defaults: the Cornell box at 128 x 128, 64 spp, the scene's max_depth, threads 1 and 2, 5
 // repetitions, the independent sampler (the one `aethc render` and Mitsuba's scenes use). --write
 // DIR writes DIR/<integrator>-<threads>t.exr of the last repetition;
 // --rays counts the rays per sample of the hand-written tracer (one extra render) and prints
-// the samples/s that each measured rate of rays would allow. Lines starting with "result"
+// the samples/s that each measured rate of rays would allow; --fast-traversal builds the scene
+// for Embree's fast traversal (rt::Traversal::Fast, as Mitsuba 3 does) instead of the robust
+// one. Lines starting with "result"
 // are for scripts (benchmarks/mitsuba_path_tracer.py reads them).
 #include "film/image_io.h"
 #include "hand_written_path.h"
@@ -56,6 +58,7 @@ struct Options {
     std::vector<std::string> integrators = {"generated", "hand-written"};
     std::string reference, write;
     bool rays = false;
+    rt::Traversal traversal = rt::Traversal::Robust;
 };
 
 [[noreturn]] void Usage(const std::string& message) {
@@ -122,6 +125,8 @@ Options Parse(int argc, char** argv) {
             o.write = value();
         } else if (arg == "--rays") {
             o.rays = true;
+        } else if (arg == "--fast-traversal") {
+            o.traversal = rt::Traversal::Fast;
         } else {
             Usage("unknown option '" + arg + "'");
         }
@@ -218,7 +223,8 @@ int Main(const Options& o) {
     }
     description.sensors[0].film.width = o.width;
     description.sensors[0].film.height = o.height;
-    const std::unique_ptr<rt::RenderScene> scene = rt::BuildRenderScene(std::move(description));
+    const std::unique_ptr<rt::RenderScene> scene =
+        rt::BuildRenderScene(std::move(description), o.traversal);
     const GeneratedIntegrator generated(*scene, maxDepth);
 
     const auto render = [&](const std::string& integrator, int threads, int spp) {

@@ -37,6 +37,7 @@ struct RenderOptions {
     std::optional<std::string> resolution;
     std::optional<uint64_t> seed;
     bool savePartial = false;
+    bool fastTraversal = false;
 };
 
 // A positive integer of at most six digits, without sign or leading zero.
@@ -126,6 +127,7 @@ ExitCode RunRender(const RenderOptions& opts, std::ostream& err) {
     }
     request.threads = opts.threads.value_or(0);
     request.savePartial = opts.savePartial;
+    request.fastTraversal = opts.fastTraversal;
     request.runtimeIncludeDir = RuntimeIncludeDir();
     return static_cast<ExitCode>(LoadRenderModule()(request, err));
 }
@@ -160,6 +162,9 @@ Subcommand AddRenderCommand(CLI::App& aethc) {
     cmd->add_option("--resolution", opts->resolution, "Override the film size")->check(kResolution);
     cmd->add_flag("--save-partial", opts->savePartial,
                   "On Ctrl-C (SIGINT), write the image rendered so far");
+    cmd->add_flag("--fast-traversal", opts->fastTraversal,
+                  "Embree's fast ray traversal, as Mitsuba 3 uses (default: the robust one, "
+                  "watertight at edges that triangles share)");
     return {cmd, [opts](std::ostream&, std::ostream& err) { return RunRender(*opts, err); }};
 }
 

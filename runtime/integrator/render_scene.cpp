@@ -27,16 +27,16 @@ Environments(const std::vector<Emitter>& emitters) {
 
 } // namespace
 
-RenderScene::RenderScene(SceneDescription scene)
-    : description(std::move(scene)), raycaster(description), textures(BuildTextures(description)),
-      materials(BuildMaterials(description, textures)), emitters(BuildEmitters(description)),
-      environments(Environments(emitters)), emitterTable(description, raycaster, environments),
-      camera(FirstSensor(description)), width(FirstSensor(description).film.width),
-      height(FirstSensor(description).film.height) {}
+RenderScene::RenderScene(SceneDescription scene, Traversal traversal)
+    : description(std::move(scene)), raycaster(description, traversal),
+      textures(BuildTextures(description)), materials(BuildMaterials(description, textures)),
+      emitters(BuildEmitters(description)), environments(Environments(emitters)),
+      emitterTable(description, raycaster, environments), camera(FirstSensor(description)),
+      width(FirstSensor(description).film.width), height(FirstSensor(description).film.height) {}
 
-std::unique_ptr<RenderScene> BuildRenderScene(SceneDescription scene) {
+std::unique_ptr<RenderScene> BuildRenderScene(SceneDescription scene, Traversal traversal) {
     FirstSensor(scene);
-    return std::make_unique<RenderScene>(std::move(scene));
+    return std::make_unique<RenderScene>(std::move(scene), traversal);
 }
 
 } // namespace aether::rt

@@ -31,11 +31,12 @@ struct RenderScene {
     ThinLensCamera camera;
     int width = 0, height = 0; // the film, in pixels
 
-    explicit RenderScene(SceneDescription scene);
+    explicit RenderScene(SceneDescription scene, Traversal traversal = Traversal::Robust);
 };
 
 // Throws SceneError (with the file and line) for what the scene's files cannot give: a missing
 // or malformed mesh, texture or environment map, or a scene without a sensor.
-std::unique_ptr<RenderScene> BuildRenderScene(SceneDescription scene);
+std::unique_ptr<RenderScene> BuildRenderScene(SceneDescription scene,
+                                              Traversal traversal = Traversal::Robust);
 
 } // namespace aether::rt

@@ -121,17 +121,15 @@ void SphereOccluded(const RTCOccludedFunctionNArguments* args) {
 
 } // namespace
 
-EmbreeRaycaster::EmbreeRaycaster() {
+EmbreeRaycaster::EmbreeRaycaster(Traversal traversal) {
     device_ = rtcNewDevice(nullptr);
     if (!device_) {
         throw EmbreeError(std::string("cannot create an Embree device: ")
                           + ErrorName(rtcGetDeviceError(nullptr)));
     }
     scene_ = rtcNewScene(device_);
-    // Without the robust flag, Embree's box test computes origin * (1 / direction), which is
-    // 0 * inf = NaN for an axis-aligned ray whose origin lies on a coordinate plane: such rays
-    // (a camera at x = 0 looking along -z) would pass through everything.
-    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneFlags(scene_,
+                     traversal == Traversal::Robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
     // Scenes are built once and traced millions of times: the slower, better build (spatial
     // splits) pays for itself, as in Mitsuba.
     rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);

@@ -43,6 +43,13 @@ struct Sphere {
     float radius = 1;
 };
 
+// How rays traverse the scene. Robust: conservative box tests and watertight triangle tests,
+// so that a ray through an edge that two triangles share hits one of them. Fast: Embree's
+// default, which Mitsuba 3 builds its scenes with: 13 % fewer instructions in a path tracer
+// on the Cornell box, but a ray exactly through a shared edge (an axis-aligned ray through a
+// rectangle's diagonal) can pass through both triangles.
+enum class Traversal : uint8_t { Robust, Fast };
+
 // Thrown when Embree reports an error (device creation, invalid geometry, ...).
 class EmbreeError : public std::runtime_error {
 public:
@@ -51,7 +58,7 @@ public:
 
 class EmbreeRaycaster {
 public:
-    EmbreeRaycaster();
+    explicit EmbreeRaycaster(Traversal traversal = Traversal::Robust);
     ~EmbreeRaycaster();
     EmbreeRaycaster(const EmbreeRaycaster&) = delete;
     EmbreeRaycaster& operator=(const EmbreeRaycaster&) = delete;

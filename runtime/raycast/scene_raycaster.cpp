@@ -88,7 +88,8 @@ std::vector<SceneRaycaster::FlatTriangle> SceneRaycaster::FlatFrames(const Trian
     return frames;
 }
 
-SceneRaycaster::SceneRaycaster(const SceneDescription& scene) {
+SceneRaycaster::SceneRaycaster(const SceneDescription& scene, Traversal traversal)
+    : raycaster_(traversal) {
     shapeMesh_.assign(scene.shapes.size(), -1);
     shapeGeometry_.assign(scene.shapes.size(), 0);
     for (size_t i = 0; i < scene.shapes.size(); ++i) {

@@ -48,7 +48,7 @@ class SceneRaycaster {
 public:
     // Reads every shape's mesh and builds the acceleration structure; throws SceneError for a
     // bad mesh file or a sphere under a transform that does not keep it a sphere.
-    explicit SceneRaycaster(const SceneDescription& scene);
+    explicit SceneRaycaster(const SceneDescription& scene, Traversal traversal = Traversal::Robust);
 
     // Safe to call from many threads at once; neither query allocates.
     // The nearest hit with its geometry, none for a miss.

@@ -18,6 +18,9 @@ endfunction()
 
 aether_image_test(cornell-box.path path ${aether_cornell}
     --reference cornell-box --resolution 128x128 --max-depth 8 --spp 512)
+# Embree's fast traversal, which Mitsuba renders with, against the same reference.
+aether_image_test(cornell-box.path.fast-traversal path ${aether_cornell}
+    --reference cornell-box --resolution 128x128 --max-depth 8 --spp 512 --fast-traversal)
 aether_image_test(cornell-box.direct direct ${aether_cornell}
     --reference cornell-box-direct --resolution 128x128)
 aether_image_test(veach-mis.path path ${aether_scenes}/veach-mis.xml

@@ -53,6 +53,8 @@ def render(args, integrator, out, seed, spp, threads=None, stderr_out=None, dept
         cmd += ["--resolution", args.resolution]
     if threads:
         cmd += ["--threads", str(threads)]
+    if args.fast_traversal:
+        cmd += ["--fast-traversal"]
     result = subprocess.run(cmd, capture_output=True, text=True)
     if result.returncode != 0:
         sys.exit("aethc render failed (%d):\n%s%s" % (result.returncode, result.stdout,
@@ -100,6 +102,8 @@ def main(argv):
     parser.add_argument("--max-depth", type=int)
     parser.add_argument("--resolution")
     parser.add_argument("--relmse", type=float, default=0.01)
+    parser.add_argument("--fast-traversal", action="store_true",
+                        help="render with aethc render --fast-traversal")
     parser.add_argument("--keep", help="write the mean, its standard error and z to this directory")
     args = parser.parse_args(argv)
 

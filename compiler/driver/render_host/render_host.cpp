@@ -91,7 +91,9 @@ int Render(const RenderRequest& request, std::ostream& err) {
     options.progress = rt::RenderOptions::ProgressDefault();
     // What the integrator's parameters are read from, once the integrator says which it has.
     const rt::IntegratorDesc integrator = description.integrator;
-    const std::unique_ptr<rt::RenderScene> scene = rt::BuildRenderScene(std::move(description));
+    const std::unique_ptr<rt::RenderScene> scene =
+        rt::BuildRenderScene(std::move(description),
+                             request.fastTraversal ? rt::Traversal::Fast : rt::Traversal::Robust);
     options.width = scene->width;
     options.height = scene->height;
 

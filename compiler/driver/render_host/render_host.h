@@ -30,6 +30,8 @@ struct RenderRequest {
     int threads = 0;           // 0: all cores
     // On SIGINT, write the image rendered so far rather than nothing.
     bool savePartial = false;
+    // Embree's fast traversal instead of the robust one (rt::Traversal).
+    bool fastTraversal = false;
     // Images of each pixel's standard error (of its mean over its samples), if any.
     std::vector<std::string> stderrOutputs;
     std::vector<std::string> compiler; // the C++ compiler's command; empty: $CXX, else c++
