@@ -161,29 +161,6 @@ bool Connectable(const Vertex& v) {
     return v.kind == Vertex::Kind::Surface && v.material >= 0;
 }
 
-// The MIS weight of candidate i from its ratios r_j = p_j / p_i (r_i = 1): the balance and
-// power heuristics are then 1 / Σ r_j and 1 / Σ r_j², one division, with no rescaling (an
-// overflowing ratio gives weight 0, its limit).
-float RatioWeight(MisHeuristic heuristic, std::span<const float> ratios, int i) {
-    float sum = 0;
-    switch (heuristic) {
-    case MisHeuristic::Balance:
-        for (float r : ratios) {
-            sum += r;
-        }
-        return 1 / sum;
-    case MisHeuristic::Power:
-        for (float r : ratios) {
-            sum += r * r;
-        }
-        return 1 / sum;
-    case MisHeuristic::Cutoff:
-    case MisHeuristic::Maximum:
-        break;
-    }
-    return MisWeight(heuristic, ratios, static_cast<size_t>(i));
-}
-
 } // namespace
 
 PathNode* PathArena::AddBlock() {
@@ -535,24 +512,6 @@ float Path::StrategyPdf(StrategyId strategy, int64_t index) const {
     return i >= 0 && i < vertexCount_ ? DensityAt(strategy, i) : 0.0f;
 }
 
-float Path::MemoizedPdf(StrategyId strategy, int64_t index) const {
-    const int i = static_cast<int>(index);
-    if (i < 0 || i >= vertexCount_) {
-        return 0;
-    }
-    const PathNode& node = NodeAt(i);
-    // Memos hold only while the vertex follows the one it was sampled after.
-    if (i == 0 || node.previous == SlotAt(i - 1).node) {
-        if (strategy == node.strategy) {
-            return NodePdf(node);
-        }
-        if (node.hasAlternative && strategy == node.alternative) {
-            return node.alternativePdf;
-        }
-    }
-    return DensityAt(strategy, i);
-}
-
 float Path::DensityAt(StrategyId strategy, int i) const {
     const Vertex& target = VertexAt(i);
     switch (strategy) {
@@ -619,45 +578,63 @@ std::string UnsupportedScene(const RenderScene& scene, std::span<const StrategyI
     return {};
 }
 
+namespace {
+
+// Candidate `other`'s density of `path` over path's own: a product over the slots where their
+// strategies differ (equal ones give equal factors); 0 where other has a different number of
+// slots or would have to sample a Dirac lobe's direction; -1 where path's own density there is
+// 0 (a bounce's, evaluated late: path could not have been sampled, and takes weight 0).
+float DensityRatio(const Path& path, const Path& other) {
+    if (other.SlotCount() != path.SlotCount()) {
+        return 0;
+    }
+    float r = 1;
+    for (uint64_t differ = path.SlotsDifferingFrom(other); differ != 0 && r > 0;
+         differ &= differ - 1) {
+        const int k = std::countr_zero(differ);
+        if (path.SlotDelta(k)) {
+            return 0;
+        }
+        const float own = path.SlotPdf(k);
+        if (!(own > 0)) {
+            return -1;
+        }
+        r *= path.MemoizedPdf(other.Strategy(k), k) / own;
+    }
+    return r;
+}
+
+} // namespace
+
 float CandidateWeight(MisHeuristic h, std::span<const Path* const> candidates, int i) {
-    std::array<float, kMaxCombineCandidates> ratios; // [0, n) set below
-    const size_t n = std::min(candidates.size(), ratios.size());
+    const size_t n = std::min(candidates.size(), kMaxCombineCandidates);
     if (i < 0 || static_cast<size_t>(i) >= n) {
         return 0;
     }
     const Path& path = *candidates[static_cast<size_t>(i)];
-    ratios[static_cast<size_t>(i)] = 1;
-    // ratios[j]: candidate j's density of this path over this candidate's own, a product over
-    // the slots where their strategies differ (equal ones give equal factors).
-    for (size_t j = 0; j < n; ++j) {
-        const Path& other = *candidates[j];
-        if (j == static_cast<size_t>(i)) {
-            continue;
-        }
-        if (other.SlotCount() != path.SlotCount()) {
-            ratios[j] = 0;
-            continue;
-        }
-        float r = 1;
-        for (uint64_t differ = path.SlotsDifferingFrom(other); differ != 0 && r > 0;
-             differ &= differ - 1) {
-            const int k = std::countr_zero(differ);
-            // Another strategy samples a Dirac lobe's direction with probability 0.
-            if (path.SlotDelta(k)) {
-                r = 0;
-                break;
-            }
-            // A density of 0 (a bounce's, evaluated late) means this candidate could not have
-            // been sampled: the others take its path.
-            const float own = path.SlotPdf(k);
-            if (!(own > 0)) {
+    // The balance and power heuristics are 1 / Σ r_j and 1 / Σ r_j² over the ratios r_j of
+    // every candidate's density to this one's (r_i = 1), one division and no rescaling (an
+    // overflowing ratio gives weight 0, its limit); the others need the ratios themselves.
+    if (h == MisHeuristic::Balance || h == MisHeuristic::Power) {
+        float sum = 0;
+        for (size_t j = 0; j < n; ++j) {
+            const float r = j == static_cast<size_t>(i) ? 1.0f : DensityRatio(path, *candidates[j]);
+            if (r < 0) {
                 return 0;
             }
-            r *= path.MemoizedPdf(other.Strategy(k), k) / own;
+            sum += h == MisHeuristic::Power ? r * r : r;
+        }
+        return 1 / sum;
+    }
+    std::array<float, kMaxCombineCandidates> ratios{};
+    for (size_t j = 0; j < n; ++j) {
+        const float r = j == static_cast<size_t>(i) ? 1.0f : DensityRatio(path, *candidates[j]);
+        if (r < 0) {
+            return 0;
         }
         ratios[j] = r;
     }
-    return RatioWeight(h, std::span<const float>(ratios.data(), n), i);
+    return MisWeight(h, std::span<const float>(ratios.data(), n), static_cast<size_t>(i));
 }
 
 } // namespace aether::rt

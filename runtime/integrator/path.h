@@ -286,6 +286,25 @@ inline Path Path::Sliced(int64_t i, int64_t j, bool share) const {
     return p;
 }
 
+// Inline: MIS weights ask for it once per differing slot of every pair of candidates.
+inline float Path::MemoizedPdf(StrategyId strategy, int64_t index) const {
+    const int i = static_cast<int>(index);
+    if (i < 0 || i >= vertexCount_) {
+        return 0;
+    }
+    const PathNode& node = NodeAt(i);
+    // Memos hold only while the vertex follows the one it was sampled after.
+    if (i == 0 || node.previous == SlotAt(i - 1).node) {
+        if (strategy == node.strategy) {
+            return NodePdf(node);
+        }
+        if (node.hasAlternative && strategy == node.alternative) {
+            return node.alternativePdf;
+        }
+    }
+    return DensityAt(strategy, i);
+}
+
 inline Path Path::Slice(int64_t i, int64_t j) const {
     return Sliced(i, j, false);
 }
