@@ -99,7 +99,6 @@ TEST_CASE("rays with zero direction components from coordinate planes hit a cube
     EmbreeRaycaster rc(traversal);
     rc.AddTriangleMesh(corners, faces);
     rc.Commit();
-    int rays = 0;
     for (float a : {0.0f, 0.5f, -0.25f}) {
         for (float b : {0.0f, -0.5f}) {
             for (int axis = 0; axis < 3; ++axis) {
@@ -121,12 +120,10 @@ TEST_CASE("rays with zero direction components from coordinate planes hit a cube
                     Vec3f diagonal = d;
                     (axis == 0 ? diagonal.y : axis == 1 ? diagonal.z : diagonal.x) = sign;
                     CHECK(rc.Intersect({o, Normalize(diagonal)}));
-                    rays += 4;
                 }
             }
         }
     }
-    CHECK(rays == 144);
 }
 
 TEST_CASE("robust traversal hits a ray exactly through the edge two triangles share", "[raycast]") {

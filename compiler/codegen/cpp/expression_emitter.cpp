@@ -316,10 +316,10 @@ Expr SquaredLengthOf(Expr s) {
     return all ? vector : Expr();
 }
 
-// base^exponent = |v|^-1 of a vector parameter v (normalize(v) = v * it), which is emitted
-// as InverseLength.
-bool IsInverseLength(Expr base, const Expr& exponent) {
-    return exponent->IsLiteral(Rational(-1, 2)) && SquaredLengthOf(base);
+// v when base^exponent = |v|^-1 of a vector parameter v (normalize(v) = v * it), which is
+// emitted as InverseLength; null otherwise.
+Expr InverseLengthOf(Expr base, const Expr& exponent) {
+    return exponent->IsLiteral(Rational(-1, 2)) ? SquaredLengthOf(base) : Expr();
 }
 
 // A term of a sum as its sign and its factors: -2 * a * b is (-1, {2, a, b}) with the -1 apart.
@@ -373,12 +373,10 @@ bool ExpressionEmitter::EmitHalfVectorSum(Expr e, Text* text) {
         for (int f = 0; f < 2; ++f) {
             const Expr component = o.factors[std::size_t(f)];
             const Expr scale = o.factors[std::size_t(1 - f)];
-            if (!scale->Is(NodeKind::Pow)
-                || !IsInverseLength(scale->operand(0), scale->operand(1))) {
-                continue;
-            }
-            const Expr wo = SquaredLengthOf(scale->operand(0));
-            if (!IsComponentOf(component, wo, &j) || j != i || wo->shape().rows != 3) {
+            const Expr wo = scale->Is(NodeKind::Pow)
+                                ? InverseLengthOf(scale->operand(0), scale->operand(1))
+                                : Expr();
+            if (!wo || !IsComponentOf(component, wo, &j) || j != i || wo->shape().rows != 3) {
                 continue;
             }
             const std::string ex = Excess(unitPoint_, Expr());
@@ -429,7 +427,7 @@ ExpressionEmitter::Text ExpressionEmitter::EmitMul(Expr e) {
             continue;
         }
         if (f->Is(NodeKind::Pow) && IsNegative(f->operand(1))
-            && !IsInverseLength(f->operand(0), f->operand(1))) {
+            && !InverseLengthOf(f->operand(0), f->operand(1))) {
             const Rational power = symbolic::Negate(f->operand(1)->value());
             // A reciprocal used more than once: its base is computed once (the Pow node, not
             // the base, is what the use count saw).
@@ -456,7 +454,7 @@ ExpressionEmitter::Text ExpressionEmitter::EmitMul(Expr e) {
 }
 
 ExpressionEmitter::Text ExpressionEmitter::EmitPow(Expr base, const Expr& exponent) {
-    if (IsInverseLength(base, exponent)) {
+    if (InverseLengthOf(base, exponent)) {
         // normalize(wo) of a direction parameter, which its caller has usually normalized.
         return {"InverseLength(" + At(base, kConditional) + ")", kAtomic};
     }
