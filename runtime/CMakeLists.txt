@@ -17,6 +17,7 @@ aether_add_library(aether_rt
         integrator/bsdf_sampling.cpp
         integrator/emitter_table.cpp
         integrator/environment_sampling.cpp
+        integrator/combine.cpp
         integrator/path.cpp
         integrator/render_scene.cpp
         math/transform.cpp

@@ -13,7 +13,6 @@
 #pragma once
 
 #include "bsdf/material.h"
-#include "estimator/mis.h"
 #include "integrator/render_scene.h"
 #include "integrator/vertex.h"
 #include "math/rgb.h"
@@ -316,53 +315,5 @@ inline Path Path::SliceView(int64_t i, int64_t j) const {
 // Why the strategies cannot render the scene (a material without a sampling strategy), empty
 // when they can.
 std::string UnsupportedScene(const RenderScene& scene, std::span<const StrategyId> strategies);
-
-// The MIS weight of heuristic h for candidate i of combine's candidates (complete or not):
-// every candidate's strategies are evaluated on candidate i (slots where two candidates use the
-// same strategy give equal factors and are skipped).
-float CandidateWeight(MisHeuristic h, std::span<const Path* const> candidates, int i);
-// The most candidates one combine takes (the weight keeps one ratio per candidate).
-inline constexpr size_t kMaxCombineCandidates = 64;
-
-// A candidate of combine<h>(...): one of the paths, and its MIS weight, computed when asked for.
-struct Combination {
-    const Path* path;
-    MisHeuristic heuristic;
-    std::span<const Path* const> candidates;
-    int index; // among the candidates
-
-    float Weight() const { return CandidateWeight(heuristic, candidates, index); }
-    // Weight() * value without computing the weight where value is 0 (the weight is finite,
-    // so the product is the same): most candidates of a path tracer contribute nothing.
-    Rgb Weighted(const Rgb& value) const { return value.IsBlack() ? Rgb(0) : value * Weight(); }
-};
-
-// The candidates of combine<h>(c1, ..., cN) that were sampled completely, with their weights
-// over all N. Lives where it is made (its combinations refer to its candidates).
-template <size_t N>
-class Combinations {
-public:
-    static_assert(N >= 1 && N <= kMaxCombineCandidates);
-
-    Combinations(MisHeuristic heuristic, const Path* const (&paths)[N]) {
-        std::copy_n(paths, N, candidates_.begin());
-        for (size_t i = 0; i < N; ++i) {
-            if (paths[i]->Complete()) {
-                items_[static_cast<size_t>(count_++)] = {paths[i], heuristic, candidates_,
-                                                         static_cast<int>(i)};
-            }
-        }
-    }
-    Combinations(const Combinations&) = delete;
-    Combinations& operator=(const Combinations&) = delete;
-
-    const Combination* begin() const { return items_.data(); }
-    const Combination* end() const { return items_.data() + count_; }
-
-private:
-    std::array<const Path*, N> candidates_;
-    std::array<Combination, N> items_;
-    int count_ = 0;
-};
 
 } // namespace aether::rt

@@ -3,6 +3,7 @@
 // come from the candidates' strategies, a scene the strategies cannot render says why, and
 // the path tracer built from them is unbiased in furnaces.
 #include "estimator/mis.h"
+#include "integrator/combine.h"
 #include "integrator/path.h"
 #include "integrator/render_scene.h"
 #include "raycast/visibility.h"
@@ -729,6 +730,84 @@ TEST_CASE("a candidate that failed is not yielded but still weighs the others",
     });
     CHECK(ended > 0);
     CHECK(competing > 0);
+}
+
+// What a compiled integrator computes where it knows the candidates differ in slot n alone
+// (combine.h): the ratio of that slot, then the heuristic of the ratios. MIS needs the same
+// weight whichever way it is formed, so these compare bit for bit.
+TEST_CASE("weights from the differing slot's ratio are the run-time comparison's, bit for bit",
+          "[integrator][path]") {
+    int compared = 0;
+    ForEachPair(0, [&](MisHeuristic h, const Path& bsdf, const Path& direct, int64_t n) {
+        const Path* const candidates[] = {&bsdf, &direct};
+        const float bsdfWeight =
+            WeightFromRatios(h, {1.0f, SlotDensityRatio(bsdf, n, StrategyId::EmitterDirect)}, 0);
+        const float directWeight =
+            WeightFromRatios(h, {SlotDensityRatio(direct, n, bsdf.Strategy(n)), 1.0f}, 1);
+        CHECK(bsdfWeight == CandidateWeight(h, candidates, 0));
+        CHECK(directWeight == CandidateWeight(h, candidates, 1));
+        compared += directWeight < 1 ? 1 : 0; // the bounce could have sampled the point
+    });
+    CHECK(compared > 0);
+    // A bounce that failed still weighs the emitter's candidate.
+    const int ended = ForEachEndedPath(500, [](const Path& cam) {
+        const int64_t n = cam.Size();
+        const Path bsdf = cam.Slice(0, n + 1);
+        const Path direct = Direct(cam, n);
+        const Path* const candidates[] = {&bsdf, &direct};
+        CHECK(WeightFromRatios(MisHeuristic::Power,
+                               {SlotDensityRatio(direct, n, bsdf.Strategy(n)), 1.0f}, 1)
+              == CandidateWeight(MisHeuristic::Power, candidates, 1));
+    });
+    CHECK(ended > 0);
+}
+
+TEST_CASE("a slot's density ratio is 1 for the path's own strategy", "[integrator][path]") {
+    Setup s(Box("0.7"));
+    s.ForEachDirect(100, 3, [](const Path& cam, int64_t n, const Path& direct) {
+        for (int64_t k = 0; k < cam.Size(); ++k) {
+            CHECK(SlotDensityRatio(cam, k, cam.Strategy(k)) == 1.0f);
+        }
+        CHECK(SlotDensityRatio(direct, n, StrategyId::EmitterDirect) == 1.0f);
+    });
+}
+
+// The ratios of a list of slots against the strategies another candidate holds there are
+// DensityRatio's against that candidate (which finds the slots itself), bit for bit: the
+// emitter-completed prefix [lens, camera ray, bounce, emitter] against [lens, camera ray,
+// emitter, bounce], whose strategies differ in slots 2 and 3. A second light on the floor,
+// facing the first, lets a bounce that reached one light connect to the other, which a bounce
+// from there could reach too: both factors are then evaluated and not 0.
+TEST_CASE("a list of slots' density ratios is the ratio against a path of those strategies",
+          "[integrator][path]") {
+    std::string xml = Box("0.7");
+    xml.insert(xml.rfind("</scene>"), R"(
+    <shape type="rectangle">
+        <transform name="to_world">
+            <scale value="0.3"/><rotate x="1" angle="-90"/><translate y="-0.98"/>
+        </transform>
+        <bsdf type="twosided"><bsdf type="diffuse"/></bsdf>
+        <emitter type="area"><rgb name="radiance" value="10"/></emitter>
+    </shape>)");
+    Setup s(xml);
+    int compared = 0, nonzero = 0;
+    s.ForEachDirect(1000, 2, [&](const Path&, int64_t n, const Path& direct) {
+        if (n != 3) {
+            return;
+        }
+        Path other(s.context);
+        other.Append(StrategyId::SensorPosition);
+        other.Append(StrategyId::SensorDirection, s.x, s.y);
+        other.Append(StrategyId::EmitterDirect);
+        other.Append(StrategyId::BsdfBounce);
+        const float listed =
+            SlotDensityRatio(direct, {{2, StrategyId::EmitterDirect}, {3, StrategyId::BsdfBounce}});
+        CHECK(listed == DensityRatio(direct, other));
+        ++compared;
+        nonzero += listed != 0 ? 1 : 0;
+    });
+    CHECK(compared > 0);
+    CHECK(nonzero > 0);
 }
 
 // The emitter strategy compares its samples with the bounce's density, roulette included.

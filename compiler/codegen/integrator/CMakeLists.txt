@@ -2,6 +2,7 @@
 aether_add_library(aether_codegen_integrator
     SOURCES
         cpp_names.cpp
+        path_form.cpp
         runtime_strategies.cpp
         integrator_emitter.cpp
     DEPENDS aether_frontend aether_sema aether_codegen_cpp)

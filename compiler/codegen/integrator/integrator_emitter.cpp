@@ -1,6 +1,7 @@
 #include "codegen/integrator/integrator_emitter.h"
 
 #include "codegen/integrator/cpp_names.h"
+#include "codegen/integrator/path_form.h"
 #include "codegen/integrator/runtime_strategies.h"
 
 #include <algorithm>
@@ -23,8 +24,21 @@ struct Unsupported {
     std::string message;
 };
 
+// A local path's form (path_form.h) and what it depends on.
+struct TrackedForm {
+    PathForm form;
+    std::set<std::string> roots;   // locals whose assignment invalidates it
+    std::set<std::string> indices; // locals whose every change (an append, too) invalidates it
+};
+
+// combine's candidates with known forms get a copy of the loop body each, with weights that
+// evaluate only the slots where they can differ; beyond this many, the run-time comparison
+// keeps the code small.
+constexpr size_t kMaxUnrolledCandidates = 8;
+
 struct Scope {
     std::map<std::string, std::string> names; // the language's name -> the C++ one
+    std::map<std::string, TrackedForm> forms; // the language's name -> the path's form
 };
 
 class Emitter {
@@ -105,6 +119,22 @@ private:
     void Var(const VarStmt& var, std::span<const StmtPtr> rest, int indent,
              std::ostringstream& out);
     void For(const ForStmt& s, int indent, std::ostringstream& out);
+    void Combine(const ForStmt& s, const CallExpr& call, const std::string& heuristic, int indent,
+                 std::ostringstream& out);
+    void StaticCombine(const ForStmt& s, const std::string& heuristic,
+                       const std::vector<std::string>& candidates, const CandidatePairing& pairing,
+                       int indent, std::ostringstream& out);
+
+    // ------------------------------------------------------------------ path forms
+    bool PureIndex(const Expr& e, std::set<std::string>& names);
+    std::optional<SlotIndex> IndexOf(const Expr& e, std::set<std::string>& names);
+    std::optional<TrackedForm> FormOf(const Expr& e);
+    const TrackedForm* FormNamed(const std::string& name) const;
+    // Forgets the forms a statement may change (before a loop, too: its body repeats).
+    void ForgetForms(const Stmt& s);
+    // What a statement other than a declaration does to the forms.
+    void TrackForms(const Stmt& s);
+    void DeclareForm(const std::string& name, std::optional<TrackedForm> form);
 
     std::string Function(const FunctionItem& f, bool isPixel);
     std::string TypeName(const TypeRef* type, SourceRange where) const;
@@ -380,11 +410,16 @@ void Emitter::Body(const frontend::Block& block, int indent, std::ostringstream&
     scopes_.emplace_back();
     const std::span<const StmtPtr> statements(block.statements);
     for (size_t i = 0; i < statements.size(); ++i) {
-        if (const auto* var = statements[i]->As<VarStmt>()) {
+        const Stmt& s = *statements[i];
+        if (s.kind == StmtKind::While || s.kind == StmtKind::For) {
+            ForgetForms(s);
+        }
+        if (const auto* var = s.As<VarStmt>()) {
             Var(*var, statements.subspan(i + 1), indent, out);
         } else {
-            Statement(*statements[i], indent, out);
+            Statement(s, indent, out);
         }
+        TrackForms(s);
     }
     if (block.tail) {
         throw Unsupported{block.tail->range, "a block's value is only allowed in if-expressions"};
@@ -401,7 +436,10 @@ void Emitter::Statement(const Stmt& s, int indent, std::ostringstream& out) {
             throw Unsupported{let.range, "tuple bindings are not translated in integrators yet"};
         }
         const std::string value = Expression(*let.value);
+        std::optional<TrackedForm> form = FormOf(*let.value);
         out << pad << "const auto " << Declare(let.binding.name->name) << " = " << value << ";\n";
+        ForgetForms(s);
+        DeclareForm(let.binding.name->name, std::move(form));
         return;
     }
     case StmtKind::Var:
@@ -553,6 +591,206 @@ bool Returns(const Stmt& s, const std::string& name) {
 
 } // namespace
 
+// An index expression whose value stays the same while the locals it reads do: literals,
+// locals and parameters, arithmetic, min and max, and the size of a local path.
+bool Emitter::PureIndex(const Expr& e, std::set<std::string>& names) {
+    switch (e.kind) {
+    case ExprKind::IntLiteral:
+        return true;
+    case ExprKind::Name: {
+        const std::string& name = e.As<NameExpr>()->name;
+        names.insert(name);
+        return IsLocal(name) || IsParameter(name);
+    }
+    case ExprKind::Unary: {
+        const auto& u = *e.As<UnaryExpr>();
+        return u.op == UnaryOp::Negate && PureIndex(*u.operand, names);
+    }
+    case ExprKind::Binary: {
+        const auto& b = *e.As<BinaryExpr>();
+        return (b.op == BinaryOp::Add || b.op == BinaryOp::Sub || b.op == BinaryOp::Mul)
+               && PureIndex(*b.lhs, names) && PureIndex(*b.rhs, names);
+    }
+    case ExprKind::Call: {
+        const auto& call = *e.As<CallExpr>();
+        if (const auto* member = call.callee->As<MemberExpr>()) {
+            const auto* base = member->base->As<NameExpr>();
+            if (!base || member->member.name != "size" || !call.arguments.empty()
+                || !IsLocal(base->name)) {
+                return false;
+            }
+            names.insert(base->name);
+            return true;
+        }
+        const auto* callee = call.callee->As<NameExpr>();
+        return callee && (callee->name == "min" || callee->name == "max")
+               && !FunctionNamed(callee->name)
+               && std::all_of(call.arguments.begin(), call.arguments.end(),
+                              [&](const Argument& a) { return PureIndex(*a.value, names); });
+    }
+    default:
+        return false;
+    }
+}
+
+// A pure index as a C++ base and a constant offset (n + 1: n and 1), adding the locals it
+// reads to names.
+std::optional<SlotIndex> Emitter::IndexOf(const Expr& e, std::set<std::string>& names) {
+    if (const auto* literal = e.As<IntLiteralExpr>()) {
+        return SlotIndex{"", static_cast<int64_t>(literal->value)};
+    }
+    if (const auto* b = e.As<BinaryExpr>();
+        b && (b->op == BinaryOp::Add || b->op == BinaryOp::Sub)) {
+        const auto* rhs = b->rhs->As<IntLiteralExpr>();
+        const auto* lhs = b->lhs->As<IntLiteralExpr>();
+        if (rhs) {
+            std::optional<SlotIndex> i = IndexOf(*b->lhs, names);
+            const auto k = static_cast<int64_t>(rhs->value);
+            if (i) {
+                i->offset += b->op == BinaryOp::Add ? k : -k;
+            }
+            return i;
+        }
+        if (lhs && b->op == BinaryOp::Add) {
+            std::optional<SlotIndex> i = IndexOf(*b->rhs, names);
+            if (i) {
+                i->offset += static_cast<int64_t>(lhs->value);
+            }
+            return i;
+        }
+    }
+    if (!PureIndex(e, names)) {
+        return std::nullopt;
+    }
+    return SlotIndex{Expression(e), 0};
+}
+
+// The form of a path expression: Path(), a slice of a local path, or a local path of known
+// form; none otherwise.
+std::optional<TrackedForm> Emitter::FormOf(const Expr& e) {
+    if (const auto* n = e.As<NameExpr>()) {
+        const TrackedForm* f = FormNamed(n->name);
+        return f ? std::optional<TrackedForm>(*f) : std::nullopt;
+    }
+    const auto* call = e.As<CallExpr>();
+    if (!call) {
+        return std::nullopt;
+    }
+    if (const auto* callee = call->callee->As<NameExpr>()) {
+        if (callee->name == "Path" && call->arguments.empty() && !FunctionNamed("Path")) {
+            return TrackedForm{};
+        }
+        return std::nullopt;
+    }
+    const auto* member = call->callee->As<MemberExpr>();
+    const auto* base = member ? member->base->As<NameExpr>() : nullptr;
+    if (!base || member->member.name != "slice" || call->arguments.size() != 2
+        || !IsLocal(base->name)) {
+        return std::nullopt;
+    }
+    TrackedForm tracked;
+    const std::optional<SlotIndex> begin = IndexOf(*call->arguments[0].value, tracked.indices);
+    const std::optional<SlotIndex> end = IndexOf(*call->arguments[1].value, tracked.indices);
+    if (!begin || !end) {
+        return std::nullopt;
+    }
+    const TrackedForm* path = FormNamed(base->name);
+    const std::string root = *LocalName(base->name);
+    std::optional<PathForm> sliced =
+        SliceForm(path ? path->form : PathForm{root, {}, {}, {}}, root, *begin, *end);
+    if (!sliced) {
+        return std::nullopt;
+    }
+    tracked.form = std::move(*sliced);
+    if (tracked.form.root.empty()) {
+        tracked.indices.clear(); // strategies, known: nothing they depend on
+    } else {
+        tracked.roots.insert(base->name);
+    }
+    return tracked;
+}
+
+// The form of the visible local of that name, null when it has none.
+const TrackedForm* Emitter::FormNamed(const std::string& name) const {
+    for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
+        if (it->names.count(name)) {
+            const auto f = it->forms.find(name);
+            return f == it->forms.end() ? nullptr : &f->second;
+        }
+    }
+    return nullptr;
+}
+
+void Emitter::DeclareForm(const std::string& name, std::optional<TrackedForm> form) {
+    if (form) {
+        scopes_.back().forms[name] = std::move(*form);
+    }
+}
+
+void Emitter::ForgetForms(const Stmt& s) {
+    for (Scope& scope : scopes_) {
+        for (auto it = scope.forms.begin(); it != scope.forms.end();) {
+            const TrackedForm& f = it->second;
+            const bool stale =
+                Changes(s, it->first, Change::Mutating)
+                || std::any_of(
+                    f.roots.begin(), f.roots.end(),
+                    [&](const std::string& r) { return Changes(s, r, Change::Assigning); })
+                || std::any_of(f.indices.begin(), f.indices.end(), [&](const std::string& n) {
+                       return Changes(s, n, Change::Mutating);
+                   });
+            it = stale ? scope.forms.erase(it) : std::next(it);
+        }
+    }
+}
+
+void Emitter::TrackForms(const Stmt& s) {
+    if (s.kind == StmtKind::Let || s.kind == StmtKind::Var) {
+        return; // their own forms are declared with them
+    }
+    const auto* e = s.As<ExprStmt>();
+    const auto* call = e ? e->expr->As<CallExpr>() : nullptr;
+    const auto* member = call ? call->callee->As<MemberExpr>() : nullptr;
+    const auto* path = member ? member->base->As<NameExpr>() : nullptr;
+    // Sampling changes no slot's strategy.
+    if (path && member->member.name == "sample" && call->arguments.empty()) {
+        return;
+    }
+    const auto* strategy = path && member->member.name == "append" && !call->arguments.empty()
+                               ? call->arguments[0].value->As<NameExpr>()
+                               : nullptr;
+    const std::optional<RuntimeStrategy> appended =
+        strategy ? StrategyNamed(*strategy) : std::nullopt;
+    if (!appended) {
+        ForgetForms(s);
+        return;
+    }
+    // An append keeps the slots there are; it changes the path's size, which indices read.
+    for (Scope& scope : scopes_) {
+        std::erase_if(scope.forms, [&](const auto& entry) {
+            return entry.first != path->name && entry.second.indices.count(path->name);
+        });
+    }
+    for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
+        if (!it->names.count(path->name)) {
+            continue;
+        }
+        const auto f = it->forms.find(path->name);
+        if (f == it->forms.end()) {
+            break;
+        }
+        // An append in a block inside the path's (a branch, which may not run) and one to a
+        // full known path (which does nothing) leave a form that no longer describes it.
+        if (it != scopes_.rbegin()
+            || (f->second.form.root.empty() && f->second.form.suffix.size() == kPathCapacity)) {
+            it->forms.erase(f);
+        } else {
+            f->second.form.suffix.push_back(*appended);
+        }
+        break;
+    }
+}
+
 // var d = P.slice(i, j) is a view of P's slots where P outlives d and the rest of d's block
 // neither assigns P nor returns d: a path tracer's `direct = cam.slice(0, n)`, extended by
 // one vertex, then copies no slot.
@@ -562,7 +800,10 @@ void Emitter::Var(const VarStmt& var, std::span<const StmtPtr> rest, int indent,
                                       [&](const StmtPtr& s) { return Returns(*s, var.name.name); });
     const std::optional<std::string> view = returned ? std::nullopt : SliceView(*var.value, rest);
     const std::string value = view ? *view : Expression(*var.value);
+    std::optional<TrackedForm> form = FormOf(*var.value);
     out << Indent(indent) << "auto " << Declare(var.name.name) << " = " << value << ";\n";
+    ForgetForms(var);
+    DeclareForm(var.name.name, std::move(form));
 }
 
 void Emitter::For(const ForStmt& s, int indent, std::ostringstream& out) {
@@ -596,12 +837,70 @@ void Emitter::For(const ForStmt& s, int indent, std::ostringstream& out) {
         throw Unsupported{call->range, "combine takes 1 to " + std::to_string(kMaxCombineCandidates)
                                            + " candidate paths"};
     }
+    Combine(s, *call, "aether::rt::MisHeuristic::" + kHeuristics.at(h), indent, out);
+}
+
+namespace {
+
+// Whether a loop body leaves its loop (break or continue outside loops of its own), which
+// copies of the body in sequence could not do.
+bool LeavesLoop(const frontend::Block& block);
+
+bool LeavesLoop(const Stmt& s) {
+    switch (s.kind) {
+    case StmtKind::Break:
+    case StmtKind::Continue:
+        return true;
+    case StmtKind::If: {
+        const auto& i = *s.As<IfStmt>();
+        return LeavesLoop(*i.thenBlock) || (i.elseBranch && LeavesLoop(*i.elseBranch));
+    }
+    case StmtKind::Block:
+        return LeavesLoop(*s.As<BlockStmt>()->block);
+    default:
+        return false;
+    }
+}
+
+bool LeavesLoop(const frontend::Block& block) {
+    return std::any_of(block.statements.begin(), block.statements.end(),
+                       [](const StmtPtr& s) { return LeavesLoop(*s); });
+}
+
+// Slot base + offset as C++ (base: a local holding it, empty for none).
+std::string SlotExpression(const std::string& base, int64_t offset) {
+    if (base.empty()) {
+        return "int64_t{" + std::to_string(offset) + "}";
+    }
+    if (offset == 0) {
+        return base;
+    }
+    return base + (offset > 0 ? " + " : " - ") + std::to_string(offset > 0 ? offset : -offset);
+}
+
+} // namespace
+
+void Emitter::Combine(const ForStmt& s, const CallExpr& call, const std::string& heuristic,
+                      int indent, std::ostringstream& out) {
+    const std::string pad = Indent(indent);
+    // The candidates' forms, from the paths as they are before the loop.
+    std::vector<PathForm> forms;
+    for (const Argument& a : call.arguments) {
+        if (std::optional<TrackedForm> f = FormOf(*a.value)) {
+            forms.push_back(std::move(f->form));
+        }
+    }
+    const std::optional<CandidatePairing> pairing =
+        forms.size() == call.arguments.size() && forms.size() <= kMaxUnrolledCandidates
+                && !LeavesLoop(*s.body)
+            ? PairCandidates(forms)
+            : std::nullopt;
     // The candidates live in named locals for as long as the loop looks at them; a slice of a
     // local path that the loop does not assign to is a view of that path's slots.
     out << pad << "{\n";
     std::vector<std::string> names;
     scopes_.emplace_back(); // the block's: its candidates
-    for (const Argument& a : call->arguments) {
+    for (const Argument& a : call.arguments) {
         const std::string name = Temporary("candidate");
         const std::optional<std::string> view = SliceView(*a.value, s.body->statements);
         // Weights are computed when the body asks for them, from the candidates as they are
@@ -610,20 +909,97 @@ void Emitter::For(const ForStmt& s, int indent, std::ostringstream& out) {
         const bool copy = variable && Changes(*s.body, variable->name, Change::Mutating);
         out << pad << "    const aether::rt::Path" << (copy ? " " : "& ") << name << " = "
             << (view ? *view : Expression(*a.value)) << ";\n";
-        names.push_back("&" + name);
+        names.push_back(name);
     }
-    scopes_.emplace_back();
-    const std::string var = Declare(s.variable.name);
-    out << pad << "    for (const aether::rt::Combination& " << var
-        << " : aether::rt::Combinations(aether::rt::MisHeuristic::" << kHeuristics.at(h) << ", {";
-    for (size_t i = 0; i < names.size(); ++i) {
-        out << (i ? ", " : "") << names[i];
+    if (pairing) {
+        StaticCombine(s, heuristic, names, *pairing, indent + 1, out);
+    } else {
+        scopes_.emplace_back();
+        const std::string var = Declare(s.variable.name);
+        out << pad << "    for (const aether::rt::Combination& " << var
+            << " : aether::rt::Combinations(" << heuristic << ", {";
+        for (size_t i = 0; i < names.size(); ++i) {
+            out << (i ? ", " : "") << "&" << names[i];
+        }
+        out << "})) {\n";
+        Body(*s.body, indent + 2, out);
+        scopes_.pop_back();
+        out << pad << "    }\n";
     }
-    out << "})) {\n";
-    Body(*s.body, indent + 2, out);
     scopes_.pop_back();
-    scopes_.pop_back();
-    out << pad << "    }\n" << pad << "}\n";
+    out << pad << "}\n";
+}
+
+// combine's candidates whose forms the back end knows: the body once per complete candidate,
+// in order, with a weight from the ratios of the slots that can differ (where the candidates
+// have the numbers of slots their forms say: none of their slices was clamped), and the
+// run-time comparison otherwise.
+void Emitter::StaticCombine(const ForStmt& s, const std::string& heuristic,
+                            const std::vector<std::string>& candidates,
+                            const CandidatePairing& pairing, int indent, std::ostringstream& out) {
+    const std::string pad = Indent(indent);
+    const std::string list = Temporary("candidates");
+    out << pad << "const aether::rt::Path* const " << list << "[] = {";
+    for (size_t i = 0; i < candidates.size(); ++i) {
+        out << (i ? ", " : "") << "&" << candidates[i];
+    }
+    out << "};\n";
+    std::string base;
+    if (!pairing.base.empty()) {
+        base = Temporary("slots");
+        out << pad << "const int64_t " << base << " = " << pairing.base << ";\n";
+    }
+    const std::string aligned = Temporary("aligned");
+    out << pad << "const bool " << aligned << " = ";
+    for (size_t i = 0; i < candidates.size(); ++i) {
+        out << (i ? "\n" + pad + "    && " : "") << candidates[i]
+            << ".SlotCount() == " << SlotExpression(base, pairing.counts[i]);
+    }
+    out << ";\n";
+    for (size_t i = 0; i < candidates.size(); ++i) {
+        std::string ratios;
+        for (size_t j = 0; j < candidates.size(); ++j) {
+            const std::optional<std::vector<SlotDifference>>& d = pairing.differences[i][j];
+            std::string r;
+            if (i == j || (d && d->empty())) {
+                r = "1.0f";
+            } else if (!d) {
+                r = "0.0f";
+            } else {
+                std::vector<std::string> slots;
+                for (const SlotDifference& slot : *d) {
+                    const std::string k = SlotExpression(base, slot.offset);
+                    slots.push_back(k + ", "
+                                    + (slot.other ? RuntimeStrategyEnumerator(*slot.other)
+                                                  : candidates[j] + ".Strategy(" + k + ")"));
+                }
+                if (slots.size() == 1) {
+                    r = "aether::rt::SlotDensityRatio(" + candidates[i] + ", " + slots[0] + ")";
+                } else {
+                    r = "aether::rt::SlotDensityRatio(" + candidates[i] + ", {";
+                    for (size_t k = 0; k < slots.size(); ++k) {
+                        r += (k ? ", {" : "{") + slots[k] + "}";
+                    }
+                    r += "})";
+                }
+            }
+            ratios += (j ? ", " : "") + r;
+        }
+        out << pad << "if (" << candidates[i] << ".Complete()) {\n";
+        scopes_.emplace_back();
+        const std::string var = Declare(s.variable.name);
+        out << pad << "    const aether::rt::CombinationOf " << var << "{&" << candidates[i]
+            << ", [&] {\n"
+            << pad << "        return " << aligned << "\n"
+            << pad << "                   ? aether::rt::WeightFromRatios(" << heuristic << ", {"
+            << ratios << "}, " << i << ")\n"
+            << pad << "                   : aether::rt::CandidateWeight(" << heuristic << ", "
+            << list << ", " << i << ");\n"
+            << pad << "    }};\n";
+        Body(*s.body, indent + 1, out);
+        scopes_.pop_back();
+        out << pad << "}\n";
+    }
 }
 
 // P.slice(i, j) for a local path P that the statements of the view's scope leave unassigned,
@@ -721,7 +1097,8 @@ std::string Emitter::Emit() {
 
     out << "// Generated by aethc from " << module_.file->Name() << ": integrator "
         << integrator_.name.name << ". Do not edit: edit the .aeth file.\n"
-        << "#include \"integrator/path.h\"\n#include \"integrator/plugin.h\"\n\n"
+        << "#include \"integrator/combine.h\"\n#include \"integrator/path.h\"\n#include "
+           "\"integrator/plugin.h\"\n\n"
         << "#include <algorithm>\n#include <array>\n#include <cmath>\n#include <cstdint>\n#include "
            "<numbers>\n#include <string>\n\n"
         << "namespace {\n\n";

@@ -12,7 +12,7 @@ enum class RuntimeStrategy { SensorPosition, SensorDirection, BsdfBounce, Emitte
 
 std::optional<RuntimeStrategy> FindRuntimeStrategy(const std::string& name);
 
-// The most candidate paths one combine<h>(...) takes (runtime/integrator/path.h,
+// The most candidate paths one combine<h>(...) takes (runtime/integrator/combine.h,
 // kMaxCombineCandidates; a plugin with more does not compile).
 inline constexpr size_t kMaxCombineCandidates = 64;
 // The C++ enumerator, e.g. "aether::rt::StrategyId::BsdfBounce".
