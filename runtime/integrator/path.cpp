@@ -7,7 +7,6 @@
 #include "raycast/visibility.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -189,10 +188,23 @@ void Path::CopyFrom(const Path& other) {
     slotCount_ = other.slotCount_;
     vertexCount_ = other.vertexCount_;
     failed_ = other.failed_;
-    strategySlots_ = other.strategySlots_;
     CopySlots(other, 0, other.slotCount_, 0);
     shared_ = nullptr;
     sharedCount_ = 0;
+}
+
+uint64_t Path::SlotsDifferingFrom(const Path& other) const {
+    const int shared = std::min(slotCount_, other.slotCount_);
+    uint64_t differ = 0;
+    for (int k = 0; k < shared; ++k) {
+        if (SlotAt(k).strategy != other.SlotAt(k).strategy) {
+            differ |= uint64_t{1} << k;
+        }
+    }
+    for (int k = shared; k < std::max(slotCount_, other.slotCount_); ++k) {
+        differ |= uint64_t{1} << k;
+    }
+    return differ;
 }
 
 void Path::Sample() {

@@ -20,7 +20,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -37,7 +36,6 @@ enum class StrategyId : uint8_t {
                      // first hit
     EmitterDirect,   // a point on an emitter chosen by power, for the last vertex to connect to
 };
-inline constexpr int kStrategyCount = 4;
 
 // Storage that constructing its owner leaves untouched: a path's 64 slots, or an arena's
 // nodes, would otherwise be initialized on every Path(), Slice() and pixel sample.
@@ -139,7 +137,6 @@ public:
         if (slotCount_ == kCapacity) {
             return;
         }
-        strategySlots_[static_cast<size_t>(strategy)] |= uint64_t{1} << slotCount_;
         OwnSlot(slotCount_++) = {strategy, static_cast<int32_t>(x), static_cast<int32_t>(y),
                                  nullptr};
     }
@@ -188,15 +185,9 @@ public:
     }
     bool SlotDelta(int64_t i) const { return Sampled(i) && NodeAt(static_cast<int>(i)).delta; }
     int64_t SlotCount() const { return slotCount_; }
-    // The slots (bit k for slot k) whose strategy differs from the other path's slot k.
-    uint64_t SlotsDifferingFrom(const Path& other) const {
-        uint64_t differ = 0;
-        for (int s = 0; s < kStrategyCount; ++s) {
-            differ |= strategySlots_[static_cast<size_t>(s)]
-                      ^ other.strategySlots_[static_cast<size_t>(s)];
-        }
-        return differ;
-    }
+    // The slots (bit k for slot k) whose strategy differs from the other path's slot k, or
+    // that only one of the two has.
+    uint64_t SlotsDifferingFrom(const Path& other) const;
 
 private:
     struct Slot {
@@ -250,9 +241,6 @@ private:
     const PathContext* context_;
     int slotCount_ = 0, vertexCount_ = 0;
     bool failed_ = false;
-    // Per strategy, the slots reserved for it (bit k for slot k): comparing two paths'
-    // strategies is then a few word operations (Combinations does it for every pair).
-    std::array<uint64_t, kStrategyCount> strategySlots_{};
     std::array<Uninitialized<Slot>, kCapacity> slots_;
     // A view's first sharedCount_ slots, another path's (0 for a path that owns all its slots).
     const Uninitialized<Slot>* shared_ = nullptr;
@@ -269,11 +257,6 @@ inline Path Path::Sliced(int64_t i, int64_t j, bool share) const {
     p.slotCount_ = end - begin;
     p.vertexCount_ = std::max(0, std::min(end, vertexCount_) - begin);
     p.failed_ = failed_ && end > vertexCount_;
-    const uint64_t kept =
-        p.slotCount_ == kCapacity ? ~uint64_t{0} : (uint64_t{1} << p.slotCount_) - 1;
-    for (size_t s = 0; s < strategySlots_.size(); ++s) {
-        p.strategySlots_[s] = (strategySlots_[s] >> begin) & kept;
-    }
     // Slots not sampled yet would change under a view when this path is sampled; a view reads
     // one array (a range across this view's shared and own slots is copied).
     if (share && end <= vertexCount_ && (end <= sharedCount_ || begin >= sharedCount_)) {
