@@ -236,7 +236,8 @@ Rgb Radiance(Rays& rays, const rt::RenderScene& scene, int maxDepth, Vec2f pFilm
         if (q < 1 && !(sampler.Get1D() < q)) {
             break;
         }
-        const std::optional<rt::BsdfSample> s = SampleBsdfDirection(bsdf, wo, sampler.Get2D());
+        const float uc = sampler.Get1D();
+        const std::optional<rt::BsdfSample> s = SampleBsdfDirection(bsdf, wo, uc, sampler.Get2D());
         if (!s || !(s->pdf > 0) || s->weight.IsBlack()) {
             break;
         }

@@ -53,6 +53,8 @@ public:
     BsdfFlags Flags() const {
         return BsdfFlags::Reflection | BsdfFlags::Transmission | BsdfFlags::Glossy;
     }
+    const MicrofacetDistribution& Distribution() const { return distrib_; }
+    float Eta() const { return eta_; }
     void SetSpecularReflectance(Rgb value) { specularReflectance_ = value; }
     void SetSpecularTransmittance(Rgb value) { specularTransmittance_ = value; }
 

@@ -61,16 +61,65 @@ float RoughPlasticCoating(const RoughPlasticBsdf& b, Vec3f wo) {
     return std::clamp(1 - b.ExternalTransmittance(wo.z), 0.0f, 1.0f);
 }
 
-struct Supports {
-    bool operator()(const RoughDielectricBsdf&) const { return false; }
-    bool operator()(const TwoSidedBsdf& b) const {
-        return std::visit(*this, b.Side(false)) && std::visit(*this, b.Side(true));
-    }
-    template <class B>
-    bool operator()(const B&) const {
-        return true;
-    }
+// The same directions seen from wo's side: vectors times the sign of wo.z (a point reflection
+// keeps dot products and the microfacet distribution, which is even), so that wo.z > 0 and
+// the relative IOR is the one from wo's side into the other.
+struct FromWoSide {
+    Vec3f wo, wi;
+    float eta;
 };
+
+FromWoSide WoSide(const RoughDielectricBsdf& b, Vec3f wo, Vec3f wi) {
+    const bool outside = wo.z > 0;
+    return outside ? FromWoSide{wo, wi, b.Eta()} : FromWoSide{-wo, -wi, 1 / b.Eta()};
+}
+
+// The density at wi (Walter et al. 2007, with visible normals): a visible normal wm, then
+// reflection with wm's Fresnel reflectance F and refraction otherwise, so the normal's density
+// times F or 1 - F times the Jacobian from normals to directions, of the half-vector for
+// reflection and of the generalized one, wo + eta wi, for refraction.
+float RoughDielectricPdf(const RoughDielectricBsdf& b, Vec3f wo, Vec3f wi) {
+    if (wo.z == 0 || wi.z == 0) {
+        return 0;
+    }
+    const FromWoSide side = WoSide(b, wo, wi);
+    const Vec3f o = side.wo, i = side.wi;
+    const bool reflect = i.z > 0;
+    const Vec3f h = o + i * (reflect ? 1.0f : side.eta);
+    if (!(LengthSquared(h) > 0)) {
+        return 0;
+    }
+    Vec3f wm = Normalize(h);
+    wm = wm.z < 0 ? -wm : wm;
+    // Microfacets that face away from either direction reflect or refract neither.
+    if (Dot(wm, o) <= 0 || Dot(wm, i) * i.z <= 0) {
+        return 0;
+    }
+    const float pr = FresnelDielectric(Dot(o, wm), side.eta).reflectance;
+    const float normal = b.Distribution().VisibleNormalPDF(o, wm);
+    if (reflect) {
+        return pr * normal / (4 * Dot(o, wm));
+    }
+    const float denominator = Dot(i, wm) + Dot(o, wm) / side.eta;
+    return (1 - pr) * normal * std::abs(Dot(i, wm)) / (denominator * denominator);
+}
+
+// The direction a visible normal wm (seen from wo's side, o) reflects (uc < F) or refracts o
+// into, none below the horizon.
+std::optional<Vec3f> RoughDielectricDirection(Vec3f o, Vec3f wm, float eta, float uc) {
+    const float cosO = Dot(o, wm);
+    if (cosO <= 0) {
+        return std::nullopt;
+    }
+    const float f = FresnelDielectric(cosO, eta).reflectance; // 1 beyond the critical angle
+    if (uc < f) {
+        const Vec3f i = Reflect(o, wm);
+        return i.z > 0 ? std::optional<Vec3f>(i) : std::nullopt;
+    }
+    const float sin2T = std::max(0.0f, 1 - cosO * cosO) / (eta * eta);
+    const Vec3f i = -o / eta + wm * (cosO / eta - std::sqrt(std::max(0.0f, 1 - sin2T)));
+    return i.z < 0 ? std::optional<Vec3f>(i) : std::nullopt;
+}
 
 // f |cos θi| / pdf for a sampled direction of the lobes Eval describes.
 std::optional<BsdfSample> Weighted(const Bsdf& bsdf, Vec3f wo, Vec3f wi, float pdf) {
@@ -83,7 +132,8 @@ std::optional<BsdfSample> Weighted(const Bsdf& bsdf, Vec3f wo, Vec3f wi, float p
 struct DirectionSampler {
     const Bsdf& bsdf; // the whole material, for Eval
     Vec3f wo;
-    Vec2f u;
+    float uc; // chooses a lobe
+    Vec2f u;  // the direction in it
     std::optional<BsdfSample> operator()(const DiffuseBsdf&) const {
         if (wo.z <= 0) {
             return std::nullopt;
@@ -113,7 +163,7 @@ struct DirectionSampler {
             return std::nullopt;
         }
         const float pr = r / (r + t);
-        if (u.x < pr) {
+        if (uc < pr) {
             return BsdfSample{Mirror(wo), pr, lobes.reflection / pr, true};
         }
         return BsdfSample{lobes.refracted, 1 - pr, lobes.transmission / (1 - pr), true};
@@ -123,10 +173,10 @@ struct DirectionSampler {
             return std::nullopt;
         }
         const float pc = PlasticCoating(b, wo);
-        if (u.x < pc) {
+        if (uc < pc) {
             return BsdfSample{Mirror(wo), pc, b.SpecularWeight(wo) / pc, true};
         }
-        const Vec3f wi = CosineHemisphere({(u.x - pc) / (1 - pc), u.y});
+        const Vec3f wi = CosineHemisphere(u);
         return Weighted(bsdf, wo, wi, (1 - pc) * wi.z * kInvPi);
     }
     std::optional<BsdfSample> operator()(const RoughPlasticBsdf& b) const {
@@ -134,12 +184,8 @@ struct DirectionSampler {
             return std::nullopt;
         }
         const float pc = RoughPlasticCoating(b, wo);
-        std::optional<Vec3f> wi;
-        if (u.x < pc) {
-            wi = SampleMicrofacetReflection(b.Distribution(), wo, {u.x / pc, u.y});
-        } else {
-            wi = CosineHemisphere({(u.x - pc) / (1 - pc), u.y});
-        }
+        const std::optional<Vec3f> wi =
+            uc < pc ? SampleMicrofacetReflection(b.Distribution(), wo, u) : CosineHemisphere(u);
         if (!wi) {
             return std::nullopt;
         }
@@ -147,7 +193,19 @@ struct DirectionSampler {
                           + (1 - pc) * std::max(wi->z, 0.0f) * kInvPi;
         return Weighted(bsdf, wo, *wi, pdf);
     }
-    std::optional<BsdfSample> operator()(const RoughDielectricBsdf&) const { return std::nullopt; }
+    std::optional<BsdfSample> operator()(const RoughDielectricBsdf& b) const {
+        if (wo.z == 0) {
+            return std::nullopt;
+        }
+        const FromWoSide side = WoSide(b, wo, {});
+        const Vec3f wm = b.Distribution().SampleVisibleNormal(side.wo, u);
+        const std::optional<Vec3f> i = RoughDielectricDirection(side.wo, wm, side.eta, uc);
+        if (!i) {
+            return std::nullopt;
+        }
+        const Vec3f wi = wo.z > 0 ? *i : -*i;
+        return Weighted(bsdf, wo, wi, RoughDielectricPdf(b, wo, wi));
+    }
     std::optional<BsdfSample> operator()(const TwoSidedBsdf& b) const {
         const bool back = wo.z < 0;
         // The side's own Eval sees directions mirrored to its front, as TwoSidedBsdf::Eval
@@ -156,7 +214,7 @@ struct DirectionSampler {
         std::optional<BsdfSample> s = std::visit(
             [&](const auto& side) {
                 const Bsdf one(side);
-                return DirectionSampler{one, o, u}(side);
+                return DirectionSampler{one, o, uc, u}(side);
             },
             b.Side(back));
         if (s && back) {
@@ -184,13 +242,14 @@ struct Density {
         const float pc = RoughPlasticCoating(b, wo);
         return pc * MicrofacetReflectionPdf(b.Distribution(), wo, wi) + (1 - pc) * wi.z * kInvPi;
     }
+    float operator()(const RoughDielectricBsdf& b) const { return RoughDielectricPdf(b, wo, wi); }
     float operator()(const TwoSidedBsdf& b) const {
         const bool back = wo.z < 0;
         const Density side =
             back ? Density{{wo.x, wo.y, -wo.z}, {wi.x, wi.y, -wi.z}} : Density{wo, wi};
         return std::visit(side, b.Side(back));
     }
-    // Dirac lobes only (conductor, dielectric) or no strategy (rough dielectric).
+    // Dirac lobes only (conductor, dielectric).
     template <class B>
     float operator()(const B&) const {
         return 0;
@@ -199,12 +258,8 @@ struct Density {
 
 } // namespace
 
-bool SupportsSampling(const Bsdf& bsdf) {
-    return std::visit(Supports{}, bsdf.Material());
-}
-
-std::optional<BsdfSample> SampleBsdfDirection(const Bsdf& bsdf, Vec3f wo, Vec2f u) {
-    return std::visit(DirectionSampler{bsdf, wo, u}, bsdf.Material());
+std::optional<BsdfSample> SampleBsdfDirection(const Bsdf& bsdf, Vec3f wo, float uc, Vec2f u) {
+    return std::visit(DirectionSampler{bsdf, wo, uc, u}, bsdf.Material());
 }
 
 float BsdfDirectionPdf(const Bsdf& bsdf, Vec3f wo, Vec3f wi) {

@@ -96,6 +96,20 @@ std::vector<Case> Cases() {
             <float name="alpha" value="0.3"/>
             <rgb name="diffuse_reflectance" value="0.1, 0.4, 0.7"/></bsdf>)",
          kFront},
+        // Both sides: seen from inside at cos 0.3, beyond the mean normal's critical angle,
+        // tilted facets still refract.
+        {"roughdielectric ggx 0.3",
+         R"(<bsdf type="roughdielectric" id="m"><string name="distribution" value="ggx"/>
+            <float name="alpha" value="0.3"/></bsdf>)",
+         kBoth},
+        {"roughdielectric ggx 0.05",
+         R"(<bsdf type="roughdielectric" id="m"><string name="distribution" value="ggx"/>
+            <float name="alpha" value="0.05"/><float name="int_ior" value="1.33"/></bsdf>)",
+         kBoth},
+        {"roughdielectric beckmann anisotropic",
+         R"(<bsdf type="roughdielectric" id="m"><float name="alpha_u" value="0.1"/>
+            <float name="alpha_v" value="0.4"/><float name="int_ior" value="1.7"/></bsdf>)",
+         kBoth, kBeckmannG1},
         {"twosided diffuse",
          R"(<bsdf type="twosided" id="m"><bsdf type="diffuse"><rgb name="reflectance" value="0.3"/></bsdf>
             <bsdf type="diffuse"><rgb name="reflectance" value="0.9, 0.6, 0.1"/></bsdf></bsdf>)",
@@ -136,7 +150,8 @@ std::vector<Vec3f> Directions(const Case& c) {
 std::vector<BsdfSample> NonDiracSamples(const Bsdf& bsdf, Vec3f wo, Pcg32& rng, int count) {
     std::vector<BsdfSample> samples;
     for (int k = 0; k < count; ++k) {
-        const std::optional<BsdfSample> s = SampleBsdfDirection(bsdf, wo, Uniform2D(rng));
+        const float uc = rng.NextFloat();
+        const std::optional<BsdfSample> s = SampleBsdfDirection(bsdf, wo, uc, Uniform2D(rng));
         if (s && !s->delta) {
             samples.push_back(*s);
         }
@@ -267,7 +282,8 @@ TEST_CASE("a Dirac lobe is chosen as often as its stated probability",
         // The probability each distinct Dirac direction states, and how often it came.
         std::vector<std::pair<BsdfSample, int>> lobes;
         for (int k = 0; k < kN; ++k) {
-            const std::optional<BsdfSample> s = SampleBsdfDirection(bsdf, wo, Uniform2D(rng));
+            const float uc = rng.NextFloat();
+            const std::optional<BsdfSample> s = SampleBsdfDirection(bsdf, wo, uc, Uniform2D(rng));
             if (!s || !s->delta) {
                 continue;
             }
@@ -306,7 +322,7 @@ TEST_CASE("the direction density integrates to the probability of a non-Dirac sa
     for (const Vec3f wo : Directions(c)) {
         const Estimate integral = DensityIntegral(bsdf, wo, rng);
         const Estimate nonDirac = StratifiedMean(rng, kSampleStrata, [&](Vec2f u) {
-            const std::optional<BsdfSample> s = SampleBsdfDirection(bsdf, wo, u);
+            const std::optional<BsdfSample> s = SampleBsdfDirection(bsdf, wo, rng.NextFloat(), u);
             return Rgb(s && !s->delta ? 1.0f : 0.0f);
         });
         const double se = std::hypot(integral.stdError[0], nonDirac.stdError[0]);
@@ -329,8 +345,8 @@ TEST_CASE("a diffuse base's density integrates to one minus the coating's probab
     const Bsdf& bsdf = Cached(c);
     Pcg32 rng(9, 10);
     for (const Vec3f wo : Directions(c)) {
-        // A small u.x picks the coating whenever the material has one.
-        const std::optional<BsdfSample> first = SampleBsdfDirection(bsdf, wo, {1e-3f, 0.5f});
+        // A small uc picks the coating whenever the material has one.
+        const std::optional<BsdfSample> first = SampleBsdfDirection(bsdf, wo, 1e-3f, {0.5f, 0.5f});
         REQUIRE(first);
         const float dirac = first->delta ? first->pdf : 0.0f;
         const Estimate integral = DensityIntegral(bsdf, wo, rng);
@@ -355,7 +371,7 @@ TEST_CASE("the mean sample weight is the directional albedo", "[integrator][bsdf
             return bsdf.Eval(wo, wi) * (4 * std::numbers::pi_v<float> * std::abs(wi.z));
         });
         const Estimate weight = StratifiedMean(rng, kSampleStrata, [&](Vec2f u) {
-            const std::optional<BsdfSample> s = SampleBsdfDirection(bsdf, wo, u);
+            const std::optional<BsdfSample> s = SampleBsdfDirection(bsdf, wo, rng.NextFloat(), u);
             return s ? s->weight : Rgb(0);
         });
         const Rgb dirac = std::visit(DiracAlbedo{wo}, bsdf.Material());
@@ -368,22 +384,4 @@ TEST_CASE("the mean sample weight is the directional albedo", "[integrator][bsdf
                   <= kSigmas * se + c.approximation * expected + 1e-6);
         }
     }
-}
-
-TEST_CASE("every material but roughdielectric supports sampling", "[integrator][bsdf_sampling]") {
-    for (const Case& c : Cases()) {
-        INFO(c.name);
-        CHECK(SupportsSampling(Cached(c)));
-    }
-}
-
-TEST_CASE("roughdielectric does not support sampling, nor does a twosided one containing it",
-          "[integrator][bsdf_sampling]") {
-    const Bsdf rough = MaterialFromXml(R"(<bsdf type="roughdielectric" id="m"/>)");
-    CHECK_FALSE(SupportsSampling(rough));
-    CHECK_FALSE(SampleBsdfDirection(rough, Wo(0.5f), {0.3f, 0.6f}));
-    CHECK(BsdfDirectionPdf(rough, Wo(0.5f), Wo(0.5f)) == 0);
-    const Bsdf twoSided = MaterialFromXml(R"(<bsdf type="twosided" id="m"><bsdf type="diffuse"/>
-        <bsdf type="roughdielectric"/></bsdf>)");
-    CHECK_FALSE(SupportsSampling(twoSided));
 }

@@ -368,7 +368,9 @@ bool Path::SampleBsdfBounce(int i, PathNode& node) {
     BsdfScratch scratch;
     const Bsdf& bsdf = BsdfAt(v, scratch);
     const Vec3f wo = WoLocal(before, i - 1);
-    const std::optional<BsdfSample> s = SampleBsdfDirection(bsdf, wo, context_->sampler->Get2D());
+    const float uc = context_->sampler->Get1D();
+    const std::optional<BsdfSample> s =
+        SampleBsdfDirection(bsdf, wo, uc, context_->sampler->Get2D());
     if (!s || !(s->pdf > 0) || s->weight.IsBlack()) {
         return false;
     }
@@ -568,26 +570,6 @@ float Path::DensityAt(StrategyId strategy, int i) const {
     }
     }
     return 0;
-}
-
-std::string UnsupportedScene(const RenderScene& scene, std::span<const StrategyId> strategies) {
-    const auto uses = [&](StrategyId s) {
-        return std::find(strategies.begin(), strategies.end(), s) != strategies.end();
-    };
-    const SceneDescription& d = scene.description;
-    if (uses(StrategyId::BsdfBounce) || uses(StrategyId::EmitterDirect)) {
-        for (const ShapeDesc& shape : d.shapes) {
-            if (shape.bsdf < 0) {
-                continue;
-            }
-            const BsdfDesc& bsdf = d.bsdfs[static_cast<size_t>(shape.bsdf)];
-            if (!SupportsSampling(scene.materials[static_cast<size_t>(shape.bsdf)].At({0, 0}))) {
-                return bsdf.where.ToString() + ": this material has no sampling strategy in the "
-                       + "runtime yet (roughdielectric; every other material has one)";
-            }
-        }
-    }
-    return {};
 }
 
 } // namespace aether::rt

@@ -295,8 +295,4 @@ inline Path Path::SliceView(int64_t i, int64_t j) const {
     return Sliced(i, j, true);
 }
 
-// Why the strategies cannot render the scene (a material without a sampling strategy), empty
-// when they can.
-std::string UnsupportedScene(const RenderScene& scene, std::span<const StrategyId> strategies);
-
 } // namespace aether::rt

@@ -884,39 +884,28 @@ TEST_CASE("the segment after the roulette depth is rouletted", "[integrator][pat
     CHECK(ended >= 490);
 }
 
-TEST_CASE("a box of diffuse walls is supported", "[integrator][path]") {
-    const Setup s(Box("0.5"));
-    const std::array strategies{StrategyId::SensorPosition, StrategyId::SensorDirection,
-                                StrategyId::BsdfBounce, StrategyId::EmitterDirect};
-    CHECK(UnsupportedScene(*s.scene, strategies).empty());
-}
-
-namespace {
-
-// The roughdielectric element is on line 3.
-const char* const kGlass = R"(<scene version="3.0.0">
+// A sphere of rough glass in the box: bounces reflect off it and refract through it, in and
+// out, and each slot's memoized density is still its strategy's density at the vertex (the
+// refraction's Jacobian from normals to directions included).
+TEST_CASE("paths through rough glass keep their strategies' densities", "[integrator][path]") {
+    std::string xml = Box("0.7");
+    xml.insert(xml.rfind("</scene>"), R"(
     <shape type="sphere">
-        <bsdf type="roughdielectric"/>
-    </shape>
-    <sensor type="perspective"/>
-</scene>)";
-
-} // namespace
-
-TEST_CASE("a roughdielectric scene names the material's file and line", "[integrator][path]") {
-    const auto scene = BuildRenderScene(LoadSceneDescriptionFromString(kGlass, "glass.xml"));
-    const std::array strategies{StrategyId::SensorPosition, StrategyId::SensorDirection,
-                                StrategyId::BsdfBounce};
-    const std::string why = UnsupportedScene(*scene, strategies);
-    INFO(why);
-    CHECK(why.rfind("glass.xml:3:", 0) == 0);
-    CHECK(why.find("roughdielectric") != std::string::npos);
-}
-
-TEST_CASE("the camera strategies alone render a roughdielectric scene", "[integrator][path]") {
-    const auto scene = BuildRenderScene(LoadSceneDescriptionFromString(kGlass, "glass.xml"));
-    const std::array strategies{StrategyId::SensorPosition, StrategyId::SensorDirection};
-    CHECK(UnsupportedScene(*scene, strategies).empty());
+        <point name="center" x="0" y="-0.5" z="-0.3"/><float name="radius" value="0.4"/>
+        <bsdf type="roughdielectric"><string name="distribution" value="ggx"/>
+            <float name="alpha" value="0.3"/></bsdf>
+    </shape>)");
+    Setup s(xml);
+    int compared = 0, refracted = 0;
+    s.ForEach(2000, 5, [&](const Path& cam) {
+        compared += CheckMemoizedDensities(cam);
+        for (int64_t k = 2; k < cam.Size(); ++k) {
+            // Consecutive vertices on the sphere: a segment through the glass.
+            refracted += cam[k - 1].shape == 2 && cam[k].shape == 2 ? 1 : 0;
+        }
+    });
+    CHECK(compared > 2000 * 4);
+    CHECK(refracted > 100);
 }
 
 // Furnaces: inside a closed surface of diffuse albedo a that emits Le everywhere, every camera

@@ -30,6 +30,8 @@ aether_image_test(veach-mis.direct direct ${aether_scenes}/veach-mis.xml
 aether_image_test(envmap.path path ${aether_scenes}/envmap.xml --reference envmap --max-depth 3)
 aether_image_test(materials.path path ${aether_scenes}/materials.xml
     --reference materials --max-depth 6)
+aether_image_test(rough-glass.path path ${aether_scenes}/rough-glass.xml
+    --reference rough-glass --max-depth 8)
 # Exact values: radiance 1 at unlimited depth; 1/2 + 1/2 · 1/2 = 0.75 with one bounce.
 aether_image_test(furnace.path path ${aether_scenes}/furnace.xml --furnace 1 --max-depth -1
     --spp 256)

@@ -41,6 +41,8 @@ REFERENCES = {
                dict(resx=96, resy=64, spp=4096, max_depth=3)),
     "materials": ("tests/render/scenes/materials.xml",
                   dict(resx=96, resy=64, spp=4096, max_depth=6)),
+    "rough-glass": ("tests/render/scenes/rough-glass.xml",
+                    dict(resx=96, resy=64, spp=4096, max_depth=8)),
 }
 
 

@@ -146,7 +146,6 @@ private:
     const sema::LoadedModule& module_;
     const IntegratorItem& integrator_;
     std::vector<Scope> scopes_;
-    std::set<RuntimeStrategy> used_;
     int temporaries_ = 0;
 };
 
@@ -385,7 +384,6 @@ std::string Emitter::MethodCall(const MemberExpr& member, const CallExpr& call) 
             throw Unsupported{call.range, "append takes a strategy the runtime implements (see "
                                           "stdlib/path/strategies.aeth)"};
         }
-        used_.insert(*s);
         std::string out = base + ".Append(" + RuntimeStrategyEnumerator(*s);
         for (const std::string& a : args) {
             out += ", " + a;
@@ -1121,19 +1119,10 @@ std::string Emitter::Emit() {
             << ", " << value.str() << "},\n";
     }
     out << "    {nullptr, aether::rt::IntegratorParameterInfo::Type::Int, 0},\n};\n\n";
-    out << "const std::array<aether::rt::StrategyId, " << used_.size() << "> kStrategies = {";
-    bool first = true;
-    for (RuntimeStrategy s : used_) {
-        out << (first ? "" : ", ") << RuntimeStrategyEnumerator(s);
-        first = false;
-    }
-    out << "};\n\n";
     out << "struct State {\n    const aether::rt::RenderScene* scene;\n    Parameters "
            "params;\n};\n\n"
         << "void* Create(const aether::rt::RenderScene* scene, [[maybe_unused]] const double* "
-           "values, std::string* error) {\n"
-        << "    *error = aether::rt::UnsupportedScene(*scene, kStrategies);\n"
-        << "    if (!error->empty()) {\n        return nullptr;\n    }\n"
+           "values, [[maybe_unused]] std::string* error) {\n"
         << "    Parameters params{};\n";
     int index = 0;
     for (const Parameter& p : integrator_.parameters) {
