@@ -14,7 +14,7 @@ config.test_exec_root = config.aether_lit_exec_dir
 # Only the tools under test and LLVM's FileCheck/not come first on PATH.
 config.environment["PATH"] = os.pathsep.join(
     [config.aether_bin_dir, config.llvm_tools_dir, config.environment.get("PATH", "")])
-for var in ("ASAN_OPTIONS", "UBSAN_OPTIONS", "HOME", "TMPDIR"):
+for var in ("ASAN_OPTIONS", "LSAN_OPTIONS", "UBSAN_OPTIONS", "HOME", "TMPDIR"):
     if var in os.environ:
         config.environment[var] = os.environ[var]
 # Diagnostics must not depend on the terminal the suite happens to run in.

@@ -7,12 +7,18 @@ set(aether_integrators ${PROJECT_SOURCE_DIR}/examples/integrators)
 set(aether_scenes ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 set(aether_cornell ${PROJECT_SOURCE_DIR}/examples/scenes/cornell-box/scene.xml)
 
+# In a sanitizer build, LeakSanitizer runs without thread-local storage as a root in the
+# renders (tests/sanitizers/lsan.supp says why); elsewhere the variable is not read.
+set(aether_render_environment
+    "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache"
+    "LSAN_OPTIONS=use_tls=0:suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp")
+
 # aether_image_test(NAME INTEGRATOR SCENE ARGS...)
 function(aether_image_test name integrator scene)
     add_test(NAME render.${name}
         COMMAND ${aether_image_test} ${aether_integrators}/${integrator}.aeth ${scene} ${ARGN})
     set_tests_properties(render.${name} PROPERTIES
-        ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache"
+        ENVIRONMENT "${aether_render_environment}"
         RESOURCE_LOCK aether_render_cpu)
 endfunction()
 
@@ -46,5 +52,5 @@ add_test(NAME render.readme-demo
     COMMAND sh -c "rm -rf demo && mkdir demo && cd demo && ln -s \"$2\"/examples examples && \"$1\" render examples/integrators/path.aeth --scene examples/scenes/cornell-box/scene.xml --spp 64 -o cornell.png -o cornell.exr && test -s cornell.png && test -s cornell.exr" demo $<TARGET_FILE:aethc> ${PROJECT_SOURCE_DIR}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(render.readme-demo PROPERTIES
-    ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache"
+    ENVIRONMENT "${aether_render_environment}"
     RESOURCE_LOCK aether_render_cpu)
