@@ -111,13 +111,13 @@ std::optional<Vec3f> RoughDielectricDirection(Vec3f o, Vec3f wm, float eta, floa
     if (cosO <= 0) {
         return std::nullopt;
     }
-    const float f = FresnelDielectric(cosO, eta).reflectance; // 1 beyond the critical angle
-    if (uc < f) {
+    // Reflectance 1 beyond the critical angle: no refraction there.
+    const FresnelDielectricResult fr = FresnelDielectric(cosO, eta);
+    if (uc < fr.reflectance) {
         const Vec3f i = Reflect(o, wm);
         return i.z > 0 ? std::optional<Vec3f>(i) : std::nullopt;
     }
-    const float sin2T = std::max(0.0f, 1 - cosO * cosO) / (eta * eta);
-    const Vec3f i = -o / eta + wm * (cosO / eta - std::sqrt(std::max(0.0f, 1 - sin2T)));
+    const Vec3f i = Refract(o, wm, fr.cosThetaT, fr.etaTi);
     return i.z < 0 ? std::optional<Vec3f>(i) : std::nullopt;
 }
 

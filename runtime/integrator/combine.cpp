@@ -30,11 +30,7 @@ float CandidateWeight(MisHeuristic h, std::span<const Path* const> candidates, i
     const Path& path = *candidates[static_cast<size_t>(i)];
     std::array<float, kMaxCombineCandidates> ratios{};
     for (size_t j = 0; j < n; ++j) {
-        const float r = j == static_cast<size_t>(i) ? 1.0f : DensityRatio(path, *candidates[j]);
-        if (r < 0) {
-            return 0;
-        }
-        ratios[j] = r;
+        ratios[j] = j == static_cast<size_t>(i) ? 1.0f : DensityRatio(path, *candidates[j]);
     }
     return WeightFromRatios(h, std::span<const float>(ratios.data(), n), static_cast<size_t>(i));
 }

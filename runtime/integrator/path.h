@@ -22,8 +22,6 @@
 #include <array>
 #include <cstdint>
 #include <memory>
-#include <span>
-#include <string>
 #include <vector>
 
 namespace aether::rt {

@@ -1,6 +1,6 @@
 // Paths with memoized densities: each slot's density is its strategy's density at its own
 // vertex, slices keep the memos, Russian roulette is part of the bounce's density, MIS weights
-// come from the candidates' strategies, a scene the strategies cannot render says why, and
+// come from the candidates' strategies, paths through rough glass keep their densities, and
 // the path tracer built from them is unbiased in furnaces.
 #include "estimator/mis.h"
 #include "integrator/combine.h"

@@ -33,8 +33,7 @@ struct IntegratorPlugin {
     int parameterCount;
     const IntegratorParameterInfo* parameters;
     // The integrator's state for one render of `scene`; values[i] is parameters[i]'s value.
-    // Returns null and sets *error for a scene the integrator cannot render (for example a
-    // material it has no sampling strategy for).
+    // Returns null and sets *error for a scene the integrator cannot render.
     void* (*create)(const RenderScene* scene, const double* values, std::string* error);
     void (*destroy)(void* state);
     // Radiance arriving through film position pFilm (pixels from the top-left corner) of

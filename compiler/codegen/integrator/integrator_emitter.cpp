@@ -10,6 +10,7 @@
 #include <set>
 #include <span>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 namespace aether::codegen {
@@ -130,6 +131,11 @@ private:
     std::optional<SlotIndex> IndexOf(const Expr& e, std::set<std::string>& names);
     std::optional<TrackedForm> FormOf(const Expr& e);
     const TrackedForm* FormNamed(const std::string& name) const;
+    // The innermost scope that declares the name, null when none does.
+    const Scope* DeclaringScope(const std::string& name) const;
+    Scope* DeclaringScope(const std::string& name) {
+        return const_cast<Scope*>(std::as_const(*this).DeclaringScope(name));
+    }
     // Forgets the forms a statement may change (before a loop, too: its body repeats).
     void ForgetForms(const Stmt& s);
     // What a statement other than a declaration does to the forms.
@@ -710,10 +716,18 @@ std::optional<TrackedForm> Emitter::FormOf(const Expr& e) {
 
 // The form of the visible local of that name, null when it has none.
 const TrackedForm* Emitter::FormNamed(const std::string& name) const {
+    const Scope* scope = DeclaringScope(name);
+    if (!scope) {
+        return nullptr;
+    }
+    const auto f = scope->forms.find(name);
+    return f == scope->forms.end() ? nullptr : &f->second;
+}
+
+const Scope* Emitter::DeclaringScope(const std::string& name) const {
     for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
         if (it->names.count(name)) {
-            const auto f = it->forms.find(name);
-            return f == it->forms.end() ? nullptr : &f->second;
+            return &*it;
         }
     }
     return nullptr;
@@ -769,23 +783,21 @@ void Emitter::TrackForms(const Stmt& s) {
             return entry.first != path->name && entry.second.indices.count(path->name);
         });
     }
-    for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
-        if (!it->names.count(path->name)) {
-            continue;
-        }
-        const auto f = it->forms.find(path->name);
-        if (f == it->forms.end()) {
-            break;
-        }
-        // An append in a block inside the path's (a branch, which may not run) and one to a
-        // full known path (which does nothing) leave a form that no longer describes it.
-        if (it != scopes_.rbegin()
-            || (f->second.form.root.empty() && f->second.form.suffix.size() == kPathCapacity)) {
-            it->forms.erase(f);
-        } else {
-            f->second.form.suffix.push_back(*appended);
-        }
-        break;
+    Scope* scope = DeclaringScope(path->name);
+    if (!scope) {
+        return;
+    }
+    const auto f = scope->forms.find(path->name);
+    if (f == scope->forms.end()) {
+        return;
+    }
+    // An append in a block inside the path's (a branch, which may not run) and one to a full
+    // known path (which does nothing) leave a form that no longer describes it.
+    if (scope != &scopes_.back()
+        || (f->second.form.root.empty() && f->second.form.suffix.size() == kPathCapacity)) {
+        scope->forms.erase(f);
+    } else {
+        f->second.form.suffix.push_back(*appended);
     }
 }
 
