@@ -16,9 +16,24 @@ macro(aether_require_package name debian_package)
     endif()
 endmacro()
 
+# Some third-party configs print status lines about optional parts of theirs that Aether does
+# not use: LLVM's probes for LibEdit, zstd and CURL, and Imath's missing Python binding
+# (PyImath, through OpenImageIO). They are not problems of Aether's, so status messages are
+# hidden while those configs run; their warnings and errors still show, and `cmake
+# --log-level=STATUS` (which takes precedence) brings the rest back.
+macro(aether_hide_third_party_status)
+    set(aether_saved_log_level "${CMAKE_MESSAGE_LOG_LEVEL}")
+    set(CMAKE_MESSAGE_LOG_LEVEL NOTICE)
+endmacro()
+macro(aether_show_status)
+    set(CMAKE_MESSAGE_LOG_LEVEL "${aether_saved_log_level}")
+endmacro()
+
 # LLVM: config files live under /usr/lib/llvm-19 on Debian; LLVM_DIR overrides the hint.
 # The version must be given as major.minor: `find_package(LLVM 19)` rejects 19.1.
+aether_hide_third_party_status()
 aether_require_package(LLVM llvm-19-dev 19.1 CONFIG HINTS /usr/lib/llvm-19/lib/cmake/llvm)
+aether_show_status()
 message(STATUS "Aether: LLVM ${LLVM_VERSION} from ${LLVM_DIR}")
 
 aether_require_package(embree libembree-dev 3.13 CONFIG)
@@ -34,7 +49,9 @@ if(NOT AETHER_OIIO_ICONVERT AND NOT CMAKE_DISABLE_FIND_PACKAGE_OpenImageIO)
     message(FATAL_ERROR "OpenImageIO's CMake config needs its tools, which were not found.\n"
         "On Debian 12 install them with:  sudo apt-get install openimageio-tools")
 endif()
+aether_hide_third_party_status()
 aether_require_package(OpenImageIO libopenimageio-dev 2.4 CONFIG)
+aether_show_status()
 # It also lists /usr/include/opencv4 among its include directories, which exists only with
 # libopencv-dev (not needed by Aether); CMake rejects a non-existent one, so drop those.
 get_target_property(aether_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
@@ -47,6 +64,8 @@ endforeach()
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES
     INTERFACE_INCLUDE_DIRECTORIES "${aether_oiio_existing_includes}")
 aether_require_package(CLI11 libcli11-dev 2.1 CONFIG)
+# The language server's JSON-RPC messages (compiler/driver/lsp/).
+aether_require_package(nlohmann_json nlohmann-json3-dev 3.10 CONFIG)
 
 if(AETHER_BUILD_TESTS)
     aether_require_package(Catch2 catch2 2.13 CONFIG)

@@ -24,6 +24,7 @@ aether_add_library(aether_rt
         raycast/embree_raycaster.cpp
         raycast/scene_raycaster.cpp
         raycast/visibility.cpp
+        render/progress_bar.cpp
         render/render_loop.cpp
         scene/bsdf_loader.cpp
         scene/named_materials.cpp
@@ -72,6 +73,7 @@ aether_add_unit_tests(aether_rt_tests
         path/path_storage_test.cpp
         raycast/scene_raycaster_test.cpp
         raycast/visibility_test.cpp
+        render/progress_bar_test.cpp
         render/render_loop_test.cpp
         sampler/pcg32_test.cpp
         sampler/sampler_test.cpp

@@ -15,6 +15,11 @@ add_test(NAME docs.examples
     COMMAND ${AETHER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_examples.py $<TARGET_FILE:aethc>
             ${PROJECT_SOURCE_DIR}/docs/language.md ${PROJECT_SOURCE_DIR}/README.md)
 
+# docs/guide.md's commands run and print what it shows (its files are written to a temp dir).
+add_test(NAME docs.guide
+    COMMAND ${AETHER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_guide.py $<TARGET_FILE:aethc>
+            ${PROJECT_SOURCE_DIR})
+
 # Every diagnostic code is documented and has a lit test.
 add_test(NAME docs.diagnostic_codes
     COMMAND ${AETHER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_diagnostic_codes.py
@@ -30,7 +35,9 @@ add_subdirectory(endpoints)
 add_subdirectory(symbolic)
 add_subdirectory(stats)
 add_subdirectory(render_host)
+add_subdirectory(lsp)
 add_subdirectory(render)
+add_subdirectory(grammar)
 
 # aeth_add_library in a project of its own: builds, no-op rebuild, an edited import rebuilds.
 add_test(NAME cmake.aeth_add_library

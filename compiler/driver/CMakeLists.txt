@@ -13,6 +13,13 @@ aether_add_library(aether_driver
         strategy_derivation.cpp
         output_file.cpp
         explain_command.cpp
+        explanation.cpp
+        lsp_command.cpp
+        lsp/document_analysis.cpp
+        lsp/json_rpc.cpp
+        lsp/positions.cpp
+        lsp/server.cpp
+        lsp/uri.cpp
         render_command.cpp
         render_module.cpp
     DEPENDS
@@ -24,6 +31,7 @@ aether_add_library(aether_driver
         aether_codegen_llvm
         aether_version
         CLI11::CLI11
+        nlohmann_json::nlohmann_json
         ${CMAKE_DL_LIBS})
 
 # What aethc uses from the source and build trees, and where an installation puts the same

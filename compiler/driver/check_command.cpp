@@ -29,7 +29,7 @@ struct CheckOptions {
 ExitCode RunCheck(const CheckOptions& opts, std::ostream& out, std::ostream& err) {
     frontend::SourceManager sources;
     frontend::DiagnosticEngine diags(uint32_t(opts.errorLimit));
-    const sema::LoadOptions load{ModuleSearchPath(opts.includeDirs), {}, !opts.parseOnly};
+    const sema::LoadOptions load{ModuleSearchPath(opts.includeDirs), {}, !opts.parseOnly, {}};
     const sema::Program program = sema::LoadProgram(opts.files, load, sources, diags);
     if (!opts.parseOnly) {
         sema::CheckProgram(program, diags);

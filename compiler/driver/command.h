@@ -24,6 +24,7 @@ Subcommand AddCheckCommand(CLI::App& aethc);
 Subcommand AddCompileCommand(CLI::App& aethc);
 Subcommand AddExplainCommand(CLI::App& aethc);
 Subcommand AddRenderCommand(CLI::App& aethc);
+Subcommand AddLspCommand(CLI::App& aethc);
 
 // The answer of a subcommand whose implementation has not landed yet.
 ExitCode NotImplemented(std::string_view command, std::ostream& err);

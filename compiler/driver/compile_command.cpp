@@ -94,7 +94,7 @@ ExitCode RunCompile(const CompileOptions& opts, std::ostream& err) {
     if (opts.emit == "llvm") {
         return NotImplemented("compile --emit llvm", err);
     }
-    const sema::LoadOptions load{ModuleSearchPath(opts.includeDirs), {}, true};
+    const sema::LoadOptions load{ModuleSearchPath(opts.includeDirs), {}, true, {}};
     const sema::Program program = sema::LoadProgram(opts.files, load, sources, diags);
     sema::CheckProgram(program, diags);
     if (diags.ErrorCount() > 0) {

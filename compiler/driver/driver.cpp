@@ -50,7 +50,8 @@ int RunDriver(int argc, const char* const* argv, std::ostream& out, std::ostream
     aethc.require_subcommand(0, 1);
 
     const std::vector<Subcommand> commands = {AddCheckCommand(aethc), AddCompileCommand(aethc),
-                                              AddExplainCommand(aethc), AddRenderCommand(aethc)};
+                                              AddExplainCommand(aethc), AddRenderCommand(aethc),
+                                              AddLspCommand(aethc)};
     std::string helpTopic;
     CLI::App* help = aethc.add_subcommand("help", "Show help for aethc or one of its commands");
     help->add_option("command", helpTopic, "Command to describe");

@@ -93,7 +93,7 @@ ExitCode RunRender(const RenderOptions& opts, std::ostream& err) {
     frontend::SourceManager sources;
     frontend::DiagnosticEngine diags;
     DiagnosticsPrinter printer(sources, diags, err);
-    const sema::LoadOptions load{ModuleSearchPath(opts.includeDirs), {}, true};
+    const sema::LoadOptions load{ModuleSearchPath(opts.includeDirs), {}, true, {}};
     const sema::Program program = sema::LoadProgram({opts.integrator}, load, sources, diags);
     sema::CheckProgram(program, diags);
     printer.PrintNew();

@@ -11,6 +11,7 @@ aether_add_library(aether_sema
         declarations.cpp
         module_loader.cpp
         name_lookup.cpp
+        symbol_index.cpp
         type.cpp
     DEPENDS aether_frontend)
 

@@ -47,6 +47,12 @@ void BodyChecker::CheckSignatureAndBody(Body body, const Signature& s, const Blo
 }
 
 void BodyChecker::CheckItem(const Item& item) {
+    CheckItemBody(item);
+    // After the body: a constant's type is known once its value is checked.
+    IndexItem(item.name.range, Visible{&item, &module_, std::nullopt}, /*isDeclaration=*/true);
+}
+
+void BodyChecker::CheckItemBody(const Item& item) {
     const Body saved = body_;
     body_ = Body::Constant;
     for (const Attribute& a : item.attributes) {
@@ -68,7 +74,8 @@ void BodyChecker::CheckItem(const Item& item) {
         body_ = saved;
     } else if (const auto* s = item.As<StructItem>()) {
         for (const Field& f : s->fields) {
-            Visit(*f.type);
+            Index(f.name.range, f.name.range, SymbolKind::Field, f.name.name, Visit(*f.type),
+                  nullptr, /*isDeclaration=*/true);
         }
     } else if (const auto* f = item.As<FunctionItem>()) {
         CheckSignatureAndBody(Body::Function, f->signature, f->body.get());

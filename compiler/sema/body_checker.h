@@ -9,6 +9,7 @@
 
 #include "frontend/diagnostics.h"
 #include "sema/module_loader.h"
+#include "sema/symbol_index.h"
 #include "sema/type.h"
 
 #include <unordered_map>
@@ -21,6 +22,7 @@ struct ProgramTypes {
     std::unordered_map<const frontend::Item*, const LoadedModule*> owners; // defining module
     std::unordered_map<const frontend::Item*, const Type*> itemTypes;      // memoized
     std::unordered_map<const frontend::Item*, const Type*> constTypes;     // checked constants
+    SymbolIndex* index = nullptr; // filled when a tool asked for it
 };
 
 void CheckBodies(const LoadedModule& module, ProgramTypes& program,

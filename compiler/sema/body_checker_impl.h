@@ -266,6 +266,13 @@ private:
 
     void ReportLoopInStrategy(SourceRange range);
 
+    // Records a name for tools (sema/symbol_index.h); nothing when none asked for it.
+    void Index(SourceRange use, std::optional<SourceRange> declaration, SymbolKind kind,
+               const std::string& name, const Type* type, const Item* item = nullptr,
+               bool isDeclaration = false);
+    void IndexItem(SourceRange use, const Visible& v, bool isDeclaration = false);
+    void IndexAlias(const NameExpr& base, size_t import);
+
     // "; did you mean 'x'?" for the closest visible name, if it is close enough: at most a
     // third of the name wrong (at least one edit), and never the whole name (every one-letter
     // name is one edit from every other).
@@ -278,6 +285,8 @@ private:
     void CheckSignatureAndBody(Body body, const Signature& s, const Block* block);
 
     void CheckItem(const Item& item);
+
+    void CheckItemBody(const Item& item);
 
     void CheckIntegrator(const IntegratorItem& in);
 

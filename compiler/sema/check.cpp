@@ -5,8 +5,9 @@
 
 namespace aether::sema {
 
-void CheckProgram(const Program& program, frontend::DiagnosticEngine& diags) {
+void CheckProgram(const Program& program, frontend::DiagnosticEngine& diags, SymbolIndex* index) {
     ProgramTypes types;
+    types.index = index;
     for (const auto& module : program.modules) {
         for (const auto& item : module->ast.items) {
             types.owners.emplace(item.get(), module.get());

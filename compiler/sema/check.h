@@ -5,9 +5,12 @@
 
 #include "frontend/diagnostics.h"
 #include "sema/module_loader.h"
+#include "sema/symbol_index.h"
 
 namespace aether::sema {
 
-void CheckProgram(const Program& program, frontend::DiagnosticEngine& diags);
+// `index`, if given, receives every declaration and use of a name (sema/symbol_index.h).
+void CheckProgram(const Program& program, frontend::DiagnosticEngine& diags,
+                  SymbolIndex* index = nullptr);
 
 } // namespace aether::sema

@@ -29,6 +29,7 @@ const Type* BodyChecker::VisitCall(const CallExpr& e) {
     if (name) {
         if (Local* local = FindLocal(name->name)) {
             local->used = true;
+            Index(name->range, local->range, SymbolKind::Local, name->name, local->type);
             const CallArguments args = CheckArguments(e);
             const Type* t = local->type;
             if (t->Is(TypeKind::Callable)) {
@@ -41,6 +42,7 @@ const Type* BodyChecker::VisitCall(const CallExpr& e) {
             return types_.Unknown();
         }
         if (const Visible* v = FindItem(name->name, name->range)) {
+            IndexItem(name->range, *v);
             if (const auto* x = v->item->As<ExternItem>(); x && !x->isStrategy) {
                 CheckOpaqueCall(e, "the external function '" + name->name + "'");
             }
@@ -49,6 +51,7 @@ const Type* BodyChecker::VisitCall(const CallExpr& e) {
         }
         if (const Builtin* b = FindBuiltin(name->name)) {
             const bool allowed = CheckBuiltinContext(*b, name->range);
+            Index(name->range, std::nullopt, SymbolKind::Builtin, name->name, nullptr);
             const CallArguments args = CheckArguments(e);
             if (!allowed) {
                 return types_.Error();
@@ -69,6 +72,7 @@ const Type* BodyChecker::VisitCall(const CallExpr& e) {
         if (const auto* base = member->base->As<NameExpr>(); base && !FindLocal(base->name)) {
             if (auto alias = FindAlias(base->name); alias && !FindItem(base->name, base->range)) {
                 importUsed_[*alias] = true;
+                IndexAlias(*base, *alias);
                 const CallArguments args = CheckArguments(e);
                 const LoadedModule* imported = module_.imports[*alias];
                 if (!imported) {
@@ -81,6 +85,7 @@ const Type* BodyChecker::VisitCall(const CallExpr& e) {
                                       + member->member.name + "'");
                     return types_.Error();
                 }
+                IndexItem(member->member.range, Visible{item, imported, alias});
                 return CheckItemCall(e, Visible{item, imported, alias}, args);
             }
         }
@@ -120,6 +125,7 @@ const Type* BodyChecker::VisitMember(const MemberExpr& e) {
     if (const auto* base = e.base->As<NameExpr>(); base && !FindLocal(base->name)) {
         if (auto alias = FindAlias(base->name); alias && !FindItem(base->name, base->range)) {
             importUsed_[*alias] = true;
+            IndexAlias(*base, *alias);
             const LoadedModule* imported = module_.imports[*alias];
             if (!imported) {
                 return types_.Error();
@@ -131,6 +137,7 @@ const Type* BodyChecker::VisitMember(const MemberExpr& e) {
                                   + "'");
                 return types_.Error();
             }
+            IndexItem(e.member.range, Visible{item, imported, alias});
             return TypeOfItem(Visible{item, imported, alias});
         }
     }
@@ -141,7 +148,9 @@ const Type* BodyChecker::VisitMember(const MemberExpr& e) {
     if (base->Is(TypeKind::Struct)) {
         for (const Field& f : base->structItem->fields) {
             if (f.name.name == e.member.name) {
-                return ResolveTypeIn(*f.type, *program_.owners.at(base->structItem));
+                const Type* type = ResolveTypeIn(*f.type, *program_.owners.at(base->structItem));
+                Index(e.member.range, f.name.range, SymbolKind::Field, f.name.name, type);
+                return type;
             }
         }
     } else if (const Type* field = TypeField(base, e.member.name, types_)) {

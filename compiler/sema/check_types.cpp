@@ -7,10 +7,12 @@ namespace aether::sema::body_checking {
 
 const Type* BodyChecker::VisitNamed(const NamedType& t) {
     if (const Type* builtin = BuiltinType(t.name.name)) {
+        Index(t.name.range, std::nullopt, SymbolKind::Builtin, t.name.name, builtin);
         return builtin;
     }
     if (const Visible* v = FindItem(t.name.name, t.name.range)) {
         if (const auto* s = v->item->As<StructItem>()) {
+            IndexItem(t.name.range, *v);
             return types_.Struct(s);
         }
     }

@@ -41,7 +41,7 @@ public:
             if (diags_.LimitReached()) {
                 break;
             }
-            if (const SourceFile* file = ReadSourceFile(root, sources_, diags_)) {
+            if (const SourceFile* file = Read(root)) {
                 const LoadedModule& module = Parse(root, *file);
                 std::error_code ec;
                 byPath_.emplace(fs::weakly_canonical(root, ec).string(), &module);
@@ -60,6 +60,22 @@ public:
     }
 
 private:
+    const std::string* Overlay(const std::string& path) const {
+        if (options_.overlays.empty()) {
+            return nullptr;
+        }
+        std::error_code ec;
+        const auto it = options_.overlays.find(fs::weakly_canonical(path, ec).string());
+        return it == options_.overlays.end() ? nullptr : &it->second;
+    }
+
+    const SourceFile* Read(const std::string& path) {
+        if (const std::string* text = Overlay(path)) {
+            return &sources_.AddFile(path, *text);
+        }
+        return ReadSourceFile(path, sources_, diags_);
+    }
+
     LoadedModule& Parse(std::string name, const SourceFile& file) {
         program_.modules.push_back(ParseModule(std::move(name), file, diags_, options_.limits));
         return *program_.modules.back();
@@ -80,14 +96,14 @@ private:
         for (const std::string& dir : options_.searchPath) {
             const fs::path candidate = fs::path(dir) / relative;
             std::error_code ec;
-            if (!fs::is_regular_file(candidate, ec)) {
+            if (!fs::is_regular_file(candidate, ec) && !Overlay(candidate.string())) {
                 continue;
             }
             const std::string key = fs::weakly_canonical(candidate, ec).string();
             if (auto it = byPath_.find(key); it != byPath_.end()) {
                 return it->second;
             }
-            const SourceFile* file = ReadSourceFile(candidate.string(), sources_, diags_);
+            const SourceFile* file = Read(candidate.string());
             if (!file) {
                 return nullptr;
             }

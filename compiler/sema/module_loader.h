@@ -9,6 +9,7 @@
 #include "frontend/source_manager.h"
 #include "frontend/token.h"
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +34,8 @@ struct LoadOptions {
     std::vector<std::string> searchPath; // -I directories, then the standard library's
     frontend::ParserLimits limits;
     bool followImports = true; // false: parse the root files only
+    // Texts that replace files on disk, by canonical path (an editor's unsaved documents).
+    std::map<std::string, std::string> overlays;
 };
 
 Program LoadProgram(const std::vector<std::string>& roots, const LoadOptions& options,

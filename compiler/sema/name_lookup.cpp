@@ -97,7 +97,32 @@ Local* BodyChecker::FindLocal(const std::string& name) {
     return nullptr;
 }
 
+void BodyChecker::Index(SourceRange use, std::optional<SourceRange> declaration, SymbolKind kind,
+                        const std::string& name, const Type* type, const Item* item,
+                        bool isDeclaration) {
+    if (!program_.index) {
+        return;
+    }
+    // Built-in functions are typed at their calls: Unknown says nothing worth showing.
+    const bool typed = type && !type->Is(TypeKind::Unknown) && !type->Is(TypeKind::Error);
+    program_.index->Add(
+        {use, declaration, kind, name, typed ? ToString(type) : "", item, isDeclaration});
+}
+
+void BodyChecker::IndexItem(SourceRange use, const Visible& v, bool isDeclaration) {
+    const Type* type =
+        v.item->As<StructItem>() ? types_.Struct(v.item->As<StructItem>()) : TypeOfItem(v);
+    Index(use, v.item->name.range, SymbolKind::Item, v.item->name.name, type, v.item,
+          isDeclaration);
+}
+
+void BodyChecker::IndexAlias(const NameExpr& base, size_t import) {
+    Index(base.range, module_.ast.imports[import].range, SymbolKind::Module, base.name,
+          types_.Module());
+}
+
 void BodyChecker::Declare(const Identifier& name, const Type* type, bool warnIfUnused) {
+    Index(name.range, name.range, SymbolKind::Local, name.name, type, nullptr, true);
     // A later binding of the same name in the same block shadows the earlier one.
     scopes_.back()[name.name] =
         Local{name.range, type, false, warnIfUnused && !name.name.starts_with('_')};
@@ -131,24 +156,28 @@ void BodyChecker::PopScope() {
 const Type* BodyChecker::ResolveName(const std::string& name, SourceRange range) {
     if (Local* local = FindLocal(name)) {
         local->used = true;
+        Index(range, local->range, SymbolKind::Local, name, local->type);
         return local->type;
     }
     if (const Visible* v = FindItem(name, range)) {
+        IndexItem(range, *v);
         return TypeOfItem(*v);
     }
     if (const Builtin* b = FindBuiltin(name)) {
         if (!CheckBuiltinContext(*b, range)) {
             return types_.Error();
         }
+        const Type* type = types_.Unknown(); // built-in functions are typed where called
         if (b->kind == BuiltinKind::Constant) {
-            return types_.Float();
+            type = types_.Float();
+        } else if (b->kind == BuiltinKind::Global) {
+            type = types_.Runtime(RuntimeKind::Film);
         }
-        if (b->kind == BuiltinKind::Global) {
-            return types_.Runtime(RuntimeKind::Film);
-        }
-        return types_.Unknown(); // built-in functions are typed where they are called
+        Index(range, std::nullopt, SymbolKind::Builtin, name, type);
+        return type;
     }
-    if (FindAlias(name)) {
+    if (auto alias = FindAlias(name)) {
+        Index(range, module_.ast.imports[*alias].range, SymbolKind::Module, name, types_.Module());
         return types_.Module();
     }
     diags_.Report(DiagnosticKind::UndeclaredName, range,

@@ -1,5 +1,7 @@
 #include "render/render_loop.h"
 
+#include "render/progress_bar.h"
+
 #include <tbb/blocked_range2d.h>
 #include <tbb/combinable.h>
 #include <tbb/global_control.h>
@@ -8,11 +10,9 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
 #include <ostream>
 #include <string>
 
@@ -26,46 +26,6 @@ Sampler MakeSampler(const RenderOptions& options) {
     }
     return Sampler(SobolSampler(options.seed));
 }
-
-// Redrawn only when the shown percentage changes, under a lock: tiles finish concurrently.
-class ProgressBar {
-public:
-    ProgressBar(std::ostream& out, bool enabled, long long total)
-        : out_(out), enabled_(enabled), total_(total) {}
-
-    // Ends the line of a bar that stopped short of 100%.
-    void Finish() {
-        std::lock_guard lock(mutex_);
-        if (enabled_ && shown_ >= 0 && shown_ < 100) {
-            out_ << "\n" << std::flush;
-        }
-    }
-
-    void Advance() {
-        const long long done = ++done_;
-        if (!enabled_) {
-            return;
-        }
-        const int percent = static_cast<int>(100 * done / total_);
-        std::lock_guard lock(mutex_);
-        if (percent == shown_) {
-            return;
-        }
-        shown_ = percent;
-        constexpr int kWidth = 40;
-        const int filled = percent * kWidth / 100;
-        out_ << "\r[" << std::string(filled, '=') << std::string(kWidth - filled, ' ') << "] "
-             << percent << "%" << (done == total_ ? "\n" : "") << std::flush;
-    }
-
-private:
-    std::ostream& out_;
-    bool enabled_;
-    long long total_;
-    std::atomic<long long> done_{0};
-    std::mutex mutex_;
-    int shown_ = -1;
-};
 
 } // namespace
 
@@ -81,7 +41,9 @@ Image Render(const RenderOptions& options, const PixelRadianceFunction& radiance
         *options.standardError = image;
     }
     const int tilesX = (w + tile - 1) / tile, tilesY = (h + tile - 1) / tile;
-    ProgressBar progress(log, options.progress, static_cast<long long>(tilesX) * tilesY);
+    const uint64_t all = static_cast<uint64_t>(w) * static_cast<uint64_t>(h)
+                         * static_cast<uint64_t>(options.samplesPerPixel);
+    ProgressBar progress(log, options.progress, all);
     tbb::combinable<EstimatorStats> perThread;
     const auto cancelled = [&] {
         return options.cancel && options.cancel->load(std::memory_order_relaxed);
@@ -106,6 +68,7 @@ Image Render(const RenderOptions& options, const PixelRadianceFunction& radiance
                         if (cancelled()) {
                             return;
                         }
+                        uint64_t tileSamples = 0;
                         for (int y = ty * tile; y < Min(h, (ty + 1) * tile); ++y) {
                             for (int x = tx * tile; x < Min(w, (tx + 1) * tile); ++x) {
                                 Rgb sum(0);
@@ -127,6 +90,7 @@ Image Render(const RenderOptions& options, const PixelRadianceFunction& radiance
                                         squares[c] += static_cast<double>(value[c]) * value[c];
                                     }
                                 }
+                                tileSamples += static_cast<uint64_t>(taken);
                                 float* p = &image.pixels[(static_cast<std::size_t>(y) * w + x) * 3];
                                 const Rgb mean = taken > 0 ? sum / static_cast<float>(taken) : sum;
                                 p[0] = mean.r;
@@ -146,7 +110,7 @@ Image Render(const RenderOptions& options, const PixelRadianceFunction& radiance
                                 }
                             }
                         }
-                        progress.Advance();
+                        progress.Advance(tileSamples);
                     }
                 }
             },
@@ -160,8 +124,6 @@ Image Render(const RenderOptions& options, const PixelRadianceFunction& radiance
     result.threads = threads;
     perThread.combine_each([&](const EstimatorStats& s) { result.estimator += s; });
     result.samples = result.estimator.samples;
-    const uint64_t all = static_cast<uint64_t>(w) * static_cast<uint64_t>(h)
-                         * static_cast<uint64_t>(options.samplesPerPixel);
     result.cancelled = result.samples < all;
     progress.Finish();
     char line[320];
