@@ -6,25 +6,11 @@
 #include "sema/check.h"
 #include "sema/module_loader.h"
 
-#include <CLI/CLI.hpp>
-
-#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
 
 namespace aether::driver {
-
-namespace {
-
-struct CheckOptions {
-    std::vector<std::string> files;
-    std::vector<std::string> includeDirs;
-    int errorLimit = 20;
-    std::string diagnosticsFormat = "text";
-    bool dumpAst = false;
-    bool parseOnly = false;
-};
 
 ExitCode RunCheck(const CheckOptions& opts, std::ostream& out, std::ostream& err) {
     frontend::SourceManager sources;
@@ -45,29 +31,6 @@ ExitCode RunCheck(const CheckOptions& opts, std::ostream& out, std::ostream& err
         frontend::PrintText(diags.Diagnostics(), sources, {UseColorOnStderr()}, err);
     }
     return diags.ErrorCount() > 0 ? ExitCode::UserError : ExitCode::Success;
-}
-
-} // namespace
-
-Subcommand AddCheckCommand(CLI::App& aethc) {
-    auto opts = std::make_shared<CheckOptions>();
-    CLI::App* cmd =
-        aethc.add_subcommand("check", "Parse and check .aeth files; report diagnostics");
-    cmd->add_option("files", opts->files, ".aeth files to check")->required();
-    cmd->add_option("-I", opts->includeDirs,
-                    "Search DIR for imported modules (before the standard library)")
-        ->type_name("DIR");
-    cmd->add_option("--error-limit", opts->errorLimit, "Stop after N errors (0: no limit)")
-        ->check(CLI::NonNegativeNumber)
-        ->capture_default_str();
-    cmd->add_option("--diagnostics-format", opts->diagnosticsFormat, "Diagnostics as text or json")
-        ->check(CLI::IsMember({"text", "json"}))
-        ->capture_default_str();
-    cmd->add_flag("--dump-ast", opts->dumpAst, "Print the syntax tree of each file");
-    cmd->add_flag("--parse-only", opts->parseOnly,
-                  "Check the syntax only: no imports, names or semantic rules");
-    return {cmd,
-            [opts](std::ostream& out, std::ostream& err) { return RunCheck(*opts, out, err); }};
 }
 
 } // namespace aether::driver

@@ -9,12 +9,9 @@
 #include "sema/check.h"
 #include "sema/module_loader.h"
 
-#include <CLI/CLI.hpp>
-
 #include <cctype>
 #include <filesystem>
 #include <map>
-#include <memory>
 #include <ostream>
 #include <string>
 #include <system_error>
@@ -25,17 +22,6 @@ namespace aether::driver {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CompileOptions {
-    std::vector<std::string> files;
-    std::vector<std::string> includeDirs;
-    std::string outputDir;
-    std::string emit = "cpp";
-    std::string precision = "f32";
-    std::string cppNamespace;
-    std::string depfile;
-    int optLevel = 2;
-};
 
 // A C++ identifier from a file stem: letters, digits and '_', not starting with a digit.
 std::string Identifier(const std::string& stem) {
@@ -83,6 +69,8 @@ std::string Depfile(const std::vector<std::string>& targets, const sema::Program
     }
     return d + "\n";
 }
+
+} // namespace
 
 ExitCode RunCompile(const CompileOptions& opts, std::ostream& err) {
     frontend::SourceManager sources;
@@ -211,34 +199,6 @@ ExitCode RunCompile(const CompileOptions& opts, std::ostream& err) {
         }
     }
     return finish(ExitCode::Success);
-}
-
-} // namespace
-
-Subcommand AddCompileCommand(CLI::App& aethc) {
-    auto opts = std::make_shared<CompileOptions>();
-    CLI::App* cmd = aethc.add_subcommand("compile", "Compile .aeth modules to C++ or LLVM IR");
-    cmd->add_option("files", opts->files, ".aeth modules to compile")->required();
-    cmd->add_option("-o", opts->outputDir, "Directory for the generated files")
-        ->required()
-        ->type_name("DIR");
-    cmd->add_option("-I", opts->includeDirs, "Add DIR to the module search path")->type_name("DIR");
-    cmd->add_option("--emit", opts->emit, "What to generate")
-        ->check(CLI::IsMember({"cpp", "llvm"}))
-        ->capture_default_str();
-    cmd->add_option("--precision", opts->precision, "Floating-point precision of generated code")
-        ->check(CLI::IsMember({"f32", "f64"}))
-        ->capture_default_str();
-    cmd->add_option("--namespace", opts->cppNamespace,
-                    "C++ namespace of the generated code (default: aeth::<file name>)")
-        ->type_name("NS");
-    cmd->add_option("--depfile", opts->depfile,
-                    "Also write the .aeth files the output depends on, in Makefile syntax")
-        ->type_name("FILE");
-    cmd->add_option("-O", opts->optLevel, "Optimization level (-O0, -O1, -O2)")
-        ->check(CLI::Range(0, 2))
-        ->capture_default_str();
-    return {cmd, [opts](std::ostream&, std::ostream& err) { return RunCompile(*opts, err); }};
 }
 
 } // namespace aether::driver

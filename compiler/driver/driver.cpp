@@ -7,7 +7,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <functional>
+#include <memory>
 #include <ostream>
+#include <string>
 #include <vector>
 
 namespace aether::driver {
@@ -19,6 +22,133 @@ std::string VersionText() {
 }
 
 namespace {
+
+// One subcommand: its options on the command line and what running it does.
+struct Subcommand {
+    CLI::App* app = nullptr;
+    std::function<ExitCode(std::ostream& out, std::ostream& err)> run;
+};
+
+// A CLI11 check from one of the commands' own (e.g. ImageFileError): empty when the value is
+// good, else the problem.
+template <typename Check>
+CLI::Validator ValidatorOf(Check check, std::string description) {
+    return CLI::Validator(
+        [check](std::string& value) -> std::string { return check(value).value_or(""); },
+        std::move(description));
+}
+
+Subcommand AddCheckCommand(CLI::App& aethc) {
+    auto opts = std::make_shared<CheckOptions>();
+    CLI::App* cmd =
+        aethc.add_subcommand("check", "Parse and check .aeth files; report diagnostics");
+    cmd->add_option("files", opts->files, ".aeth files to check")->required();
+    cmd->add_option("-I", opts->includeDirs,
+                    "Search DIR for imported modules (before the standard library)")
+        ->type_name("DIR");
+    cmd->add_option("--error-limit", opts->errorLimit, "Stop after N errors (0: no limit)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    cmd->add_option("--diagnostics-format", opts->diagnosticsFormat, "Diagnostics as text or json")
+        ->check(CLI::IsMember({"text", "json"}))
+        ->capture_default_str();
+    cmd->add_flag("--dump-ast", opts->dumpAst, "Print the syntax tree of each file");
+    cmd->add_flag("--parse-only", opts->parseOnly,
+                  "Check the syntax only: no imports, names or semantic rules");
+    return {cmd,
+            [opts](std::ostream& out, std::ostream& err) { return RunCheck(*opts, out, err); }};
+}
+
+Subcommand AddCompileCommand(CLI::App& aethc) {
+    auto opts = std::make_shared<CompileOptions>();
+    CLI::App* cmd = aethc.add_subcommand("compile", "Compile .aeth modules to C++ or LLVM IR");
+    cmd->add_option("files", opts->files, ".aeth modules to compile")->required();
+    cmd->add_option("-o", opts->outputDir, "Directory for the generated files")
+        ->required()
+        ->type_name("DIR");
+    cmd->add_option("-I", opts->includeDirs, "Add DIR to the module search path")->type_name("DIR");
+    cmd->add_option("--emit", opts->emit, "What to generate")
+        ->check(CLI::IsMember({"cpp", "llvm"}))
+        ->capture_default_str();
+    cmd->add_option("--precision", opts->precision, "Floating-point precision of generated code")
+        ->check(CLI::IsMember({"f32", "f64"}))
+        ->capture_default_str();
+    cmd->add_option("--namespace", opts->cppNamespace,
+                    "C++ namespace of the generated code (default: aeth::<file name>)")
+        ->type_name("NS");
+    cmd->add_option("--depfile", opts->depfile,
+                    "Also write the .aeth files the output depends on, in Makefile syntax")
+        ->type_name("FILE");
+    cmd->add_option("-O", opts->optLevel, "Optimization level (-O0, -O1, -O2)")
+        ->check(CLI::Range(0, 2))
+        ->capture_default_str();
+    return {cmd, [opts](std::ostream&, std::ostream& err) { return RunCompile(*opts, err); }};
+}
+
+Subcommand AddExplainCommand(CLI::App& aethc) {
+    auto opts = std::make_shared<ExplainOptions>();
+    CLI::App* cmd = aethc.add_subcommand(
+        "explain", "Show what aethc derives for a strategy: its inverse, Jacobian and density");
+    cmd->add_option("file", opts->file, ".aeth module that defines the strategy")->required();
+    cmd->add_option("--strategy", opts->strategy, "Name of the strategy to explain")
+        ->required()
+        ->type_name("NAME");
+    cmd->add_option("-I", opts->includeDirs,
+                    "Search DIR for imported modules (before the standard library)")
+        ->type_name("DIR");
+    cmd->add_option("--format", opts->format, "Output as text, latex or json")
+        ->check(CLI::IsMember({"text", "latex", "json"}))
+        ->capture_default_str();
+    return {cmd,
+            [opts](std::ostream& out, std::ostream& err) { return RunExplain(*opts, out, err); }};
+}
+
+Subcommand AddRenderCommand(CLI::App& aethc) {
+    auto opts = std::make_shared<RenderOptions>();
+    const CLI::Validator imageFile = ValidatorOf(ImageFileError, "");
+    CLI::App* cmd = aethc.add_subcommand("render", "Render a Mitsuba scene with an integrator");
+    cmd->add_option("integrator", opts->integrator, "Integrator module (.aeth)")->required();
+    cmd->add_option("--scene", opts->scene, "Mitsuba scene (.xml)")->required()->type_name("FILE");
+    cmd->add_option("-o", opts->outputs,
+                    "Output image (.exr, .png, .pfm or .hdr); repeat -o for several formats")
+        ->required()
+        ->allow_extra_args(false) // `-o a.png b.aeth`: b.aeth is the integrator
+        ->check(imageFile)
+        ->type_name("IMAGE");
+    cmd->add_option("--stderr-image", opts->stderrOutputs,
+                    "Also write each pixel's standard error (of the mean of its samples) to IMAGE")
+        ->allow_extra_args(false)
+        ->check(imageFile)
+        ->type_name("IMAGE");
+    cmd->add_option("-I", opts->includeDirs, "Add DIR to the module search path")->type_name("DIR");
+    cmd->add_option("--spp", opts->spp, "Samples per pixel (default: the scene's sampler)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--max-depth", opts->maxDepth,
+                    "Longest path, in Mitsuba's convention (-1: unlimited; default: the scene's)")
+        ->check(CLI::Range(-1, 1 << 16));
+    cmd->add_option("--seed", opts->seed, "Seed of the sample sequence (default: the scene's)");
+    cmd->add_option("--threads", opts->threads, "Worker threads (default: all cores)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--resolution", opts->resolution, "Override the film size")
+        ->check(ValidatorOf(ResolutionError, "WxH"));
+    cmd->add_flag("--save-partial", opts->savePartial,
+                  "On Ctrl-C (SIGINT), write the image rendered so far");
+    cmd->add_flag("--fast-traversal", opts->fastTraversal,
+                  "Embree's fast ray traversal, as Mitsuba 3 uses (default: the robust one, "
+                  "watertight at edges that triangles share)");
+    return {cmd, [opts](std::ostream&, std::ostream& err) { return RunRender(*opts, err); }};
+}
+
+Subcommand AddLspCommand(CLI::App& aethc) {
+    auto opts = std::make_shared<LspOptions>();
+    CLI::App* cmd = aethc.add_subcommand(
+        "lsp", "Run the Aether language server (Language Server Protocol over stdin/stdout)");
+    cmd->add_option("-I", opts->includeDirs,
+                    "Search DIR for imported modules (before the workspace folders and the "
+                    "standard library)")
+        ->type_name("DIR");
+    return {cmd, [opts](std::ostream&, std::ostream& err) { return RunLsp(*opts, err); }};
+}
 
 int UsageError(std::string_view message, std::ostream& err) {
     err << "aethc: error: " << message << "\nRun 'aethc help' for usage.\n";

@@ -7,24 +7,12 @@
 #include "sema/check.h"
 #include "sema/module_loader.h"
 
-#include <CLI/CLI.hpp>
-
-#include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
 
 namespace aether::driver {
-
-namespace {
-
-struct ExplainOptions {
-    std::string file;
-    std::vector<std::string> includeDirs;
-    std::string strategy;
-    std::string format = "text";
-};
 
 ExitCode RunExplain(const ExplainOptions& opts, std::ostream& out, std::ostream& err) {
     frontend::SourceManager sources;
@@ -69,26 +57,6 @@ ExitCode RunExplain(const ExplainOptions& opts, std::ostream& out, std::ostream&
                                                              : ExplanationFormat::Text;
     WriteExplanation(*derived, StrategyLocation(*strategy, *module.file), format, out);
     return finish(ExitCode::Success); // warnings, if any, still go to stderr
-}
-
-} // namespace
-
-Subcommand AddExplainCommand(CLI::App& aethc) {
-    auto opts = std::make_shared<ExplainOptions>();
-    CLI::App* cmd = aethc.add_subcommand(
-        "explain", "Show what aethc derives for a strategy: its inverse, Jacobian and density");
-    cmd->add_option("file", opts->file, ".aeth module that defines the strategy")->required();
-    cmd->add_option("--strategy", opts->strategy, "Name of the strategy to explain")
-        ->required()
-        ->type_name("NAME");
-    cmd->add_option("-I", opts->includeDirs,
-                    "Search DIR for imported modules (before the standard library)")
-        ->type_name("DIR");
-    cmd->add_option("--format", opts->format, "Output as text, latex or json")
-        ->check(CLI::IsMember({"text", "latex", "json"}))
-        ->capture_default_str();
-    return {cmd,
-            [opts](std::ostream& out, std::ostream& err) { return RunExplain(*opts, out, err); }};
 }
 
 } // namespace aether::driver
