@@ -13,6 +13,7 @@ option(AETHER_BUILD_TESTS "Build the unit tests and register the test suite with
 option(AETHER_BUILD_BENCHMARKS "Build the benchmarks in benchmarks/ (never part of the test suite)" ON)
 option(AETHER_WERROR "Treat compiler warnings as errors" OFF)
 option(AETHER_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+option(AETHER_PRECOMPILED_HEADERS "Precompile the standard library headers once for all libraries" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,6 +22,22 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+
+# Options for every target come first: the precompiled headers (AetherTargets) are built with
+# them.
+
+# Nothing in Aether reads errno after a math function; without this, every sqrt is a call.
+add_compile_options(-fno-math-errno)
+
+if(AETHER_BUILD_FUZZERS)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "AETHER_BUILD_FUZZERS needs clang (libFuzzer): use the `fuzz` preset, "
+            "or -DCMAKE_CXX_COMPILER=clang++-19 (Debian packages clang-19, libclang-rt-19-dev).")
+    endif()
+    # Coverage instrumentation for all of Aether's code, so the fuzzer sees inside the libraries.
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(AetherDependencies)
@@ -31,21 +48,8 @@ configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/aether/version
 add_library(aether_version INTERFACE)
 target_include_directories(aether_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
 
-# Nothing in Aether reads errno after a math function; without this, every sqrt is a call.
-add_compile_options(-fno-math-errno)
-
 if(AETHER_BUILD_TESTS)
     enable_testing()
-endif()
-
-if(AETHER_BUILD_FUZZERS)
-    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-        message(FATAL_ERROR "AETHER_BUILD_FUZZERS needs clang (libFuzzer): use the `fuzz` preset, "
-            "or -DCMAKE_CXX_COMPILER=clang++-19 (Debian packages clang-19, libclang-rt-19-dev).")
-    endif()
-    # Coverage instrumentation for all of Aether's code, so the fuzzer sees inside the libraries.
-    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-    add_link_options(-fsanitize=address,undefined)
 endif()
 
 add_subdirectory(runtime)

@@ -8,7 +8,8 @@
 aether_add_library(aether_codegen_llvm
     SOURCES host_info.cpp
     DEPENDS ${LLVM_LIBRARY_DIR}/libLLVMTargetParser.a ${LLVM_LIBRARY_DIR}/libLLVMSupport.a
-            ${LLVM_LIBRARY_DIR}/libLLVMDemangle.a)
+            ${LLVM_LIBRARY_DIR}/libLLVMDemangle.a
+    NO_PRECOMPILED_HEADERS) # LLVM's definitions (__STDC_CONSTANT_MACROS, ...)
 target_include_directories(aether_codegen_llvm SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
 separate_arguments(aether_llvm_definitions NATIVE_COMMAND "${LLVM_DEFINITIONS}")
 target_compile_definitions(aether_codegen_llvm PRIVATE ${aether_llvm_definitions})
