@@ -271,7 +271,7 @@ private:
                const std::string& name, const Type* type, const Item* item = nullptr,
                bool isDeclaration = false);
     void IndexItem(SourceRange use, const Visible& v, bool isDeclaration = false);
-    void IndexAlias(const NameExpr& base, size_t import);
+    void IndexAlias(SourceRange use, const std::string& alias, size_t import);
 
     // "; did you mean 'x'?" for the closest visible name, if it is close enough: at most a
     // third of the name wrong (at least one edit), and never the whole name (every one-letter

@@ -72,7 +72,7 @@ const Type* BodyChecker::VisitCall(const CallExpr& e) {
         if (const auto* base = member->base->As<NameExpr>(); base && !FindLocal(base->name)) {
             if (auto alias = FindAlias(base->name); alias && !FindItem(base->name, base->range)) {
                 importUsed_[*alias] = true;
-                IndexAlias(*base, *alias);
+                IndexAlias(base->range, base->name, *alias);
                 const CallArguments args = CheckArguments(e);
                 const LoadedModule* imported = module_.imports[*alias];
                 if (!imported) {
@@ -125,7 +125,7 @@ const Type* BodyChecker::VisitMember(const MemberExpr& e) {
     if (const auto* base = e.base->As<NameExpr>(); base && !FindLocal(base->name)) {
         if (auto alias = FindAlias(base->name); alias && !FindItem(base->name, base->range)) {
             importUsed_[*alias] = true;
-            IndexAlias(*base, *alias);
+            IndexAlias(base->range, base->name, *alias);
             const LoadedModule* imported = module_.imports[*alias];
             if (!imported) {
                 return types_.Error();

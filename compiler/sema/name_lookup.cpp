@@ -116,9 +116,8 @@ void BodyChecker::IndexItem(SourceRange use, const Visible& v, bool isDeclaratio
           isDeclaration);
 }
 
-void BodyChecker::IndexAlias(const NameExpr& base, size_t import) {
-    Index(base.range, module_.ast.imports[import].range, SymbolKind::Module, base.name,
-          types_.Module());
+void BodyChecker::IndexAlias(SourceRange use, const std::string& alias, size_t import) {
+    Index(use, module_.ast.imports[import].range, SymbolKind::Module, alias, types_.Module());
 }
 
 void BodyChecker::Declare(const Identifier& name, const Type* type, bool warnIfUnused) {
@@ -177,7 +176,7 @@ const Type* BodyChecker::ResolveName(const std::string& name, SourceRange range)
         return type;
     }
     if (auto alias = FindAlias(name)) {
-        Index(range, module_.ast.imports[*alias].range, SymbolKind::Module, name, types_.Module());
+        IndexAlias(range, name, *alias);
         return types_.Module();
     }
     diags_.Report(DiagnosticKind::UndeclaredName, range,

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <unordered_map>
 
 namespace aether::driver::lsp {
 
@@ -265,9 +266,16 @@ Json DocumentAnalysis::Symbols() const {
                     {"selectionRange", RangeOf(*file_, selection, options_.encoding)},
                     {"children", Json::array()}};
     };
+    // The declared types, by where the name starts: one pass, not a search per symbol.
+    std::unordered_map<uint32_t, std::string> declared;
+    for (const sema::SymbolReference& r : index_.References()) {
+        if (r.isDeclaration && r.use.begin.file == file_->Id()) {
+            declared.emplace(r.use.begin.offset, r.type);
+        }
+    }
     auto typeAt = [&](frontend::SourceRange name) {
-        const sema::SymbolReference* r = index_.At(name.begin.file, name.begin.offset);
-        return r && r->isDeclaration && r->use.begin.offset == name.begin.offset ? r->type : "";
+        const auto it = declared.find(name.begin.offset);
+        return it == declared.end() ? std::string() : it->second;
     };
     for (const auto& item : program_.modules.front()->ast.items) {
         Json s = symbol(item->name.name, SymbolKindOf(*item), item->range, item->name.range,
