@@ -171,7 +171,7 @@ public:
     GeneratedIntegrator& operator=(const GeneratedIntegrator&) = delete;
 
     rt::Rgb operator()(int x, int y, rt::Vec2f pFilm, rt::Sampler& sampler) const {
-        return plugin_->radiance(state_, x, y, pFilm, &sampler);
+        return plugin_->radiance(state_, x, y, pFilm, &sampler, nullptr);
     }
 
 private:

@@ -35,8 +35,10 @@ struct CompileOptions {
     std::string cppNamespace;
     std::string depfile;
     int optLevel = 2;
+    bool printPasses = false; // list the passes (lower/pipeline.h) instead of compiling
+    std::string dumpAfter;    // print the IR after this pass to the output stream
 };
-ExitCode RunCompile(const CompileOptions& opts, std::ostream& err);
+ExitCode RunCompile(const CompileOptions& opts, std::ostream& out, std::ostream& err);
 
 struct ExplainOptions {
     std::string file;

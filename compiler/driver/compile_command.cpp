@@ -6,9 +6,12 @@
 #include "driver/strategy_derivation.h"
 #include "driver/terminal.h"
 #include "frontend/diagnostic_printer.h"
+#include "lower/integrator_lowering.h"
+#include "lower/pipeline.h"
 #include "sema/check.h"
 #include "sema/module_loader.h"
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <map>
@@ -72,7 +75,31 @@ std::string Depfile(const std::vector<std::string>& targets, const sema::Program
 
 } // namespace
 
-ExitCode RunCompile(const CompileOptions& opts, std::ostream& err) {
+ExitCode RunCompile(const CompileOptions& opts, std::ostream& out, std::ostream& err) {
+    if (opts.printPasses) {
+        for (const lower::Pass& pass : lower::Passes()) {
+            out << pass.name << std::string(20 - std::min<size_t>(pass.name.size(), 19), ' ')
+                << (pass.subject == lower::PassSubject::Integrator ? "integrator  "
+                                                                   : "strategy    ")
+                << pass.description << "\n";
+        }
+        return ExitCode::Success;
+    }
+    if (opts.files.empty() || opts.outputDir.empty()) {
+        err << "aethc compile: error: "
+            << (opts.files.empty() ? "no .aeth file given" : "-o DIR is required")
+            << "\nRun with --help for more information.\n";
+        return ExitCode::UserError;
+    }
+    if (!opts.dumpAfter.empty() && !lower::FindPass(opts.dumpAfter)) {
+        std::string names;
+        for (const lower::Pass& pass : lower::Passes()) {
+            names += (names.empty() ? "" : ", ") + std::string(pass.name);
+        }
+        err << "aethc compile: error: --dump-after: no pass '" << opts.dumpAfter
+            << "' (the passes: " << names << ")\n";
+        return ExitCode::UserError;
+    }
     frontend::SourceManager sources;
     frontend::DiagnosticEngine diags;
     auto finish = [&](ExitCode code) {
@@ -84,10 +111,11 @@ ExitCode RunCompile(const CompileOptions& opts, std::ostream& err) {
     }
     const sema::LoadOptions load{ModuleSearchPath(opts.includeDirs), {}, true, {}};
     const sema::Program program = sema::LoadProgram(opts.files, load, sources, diags);
-    sema::CheckProgram(program, diags);
+    const sema::Semantics semantics = sema::CheckProgram(program, diags);
     if (diags.ErrorCount() > 0) {
         return finish(ExitCode::UserError);
     }
+    const lower::PipelineOptions pipeline{opts.dumpAfter, &out};
     const codegen::cpp::Precision precision =
         opts.precision == "f64" ? codegen::cpp::Precision::F64 : codegen::cpp::Precision::F32;
     const symbolic::GuardTolerance tolerance = precision == codegen::cpp::Precision::F64
@@ -151,9 +179,11 @@ ExitCode RunCompile(const CompileOptions& opts, std::ostream& err) {
             kernels.strategies.push_back(std::move(k));
         }
         modules.push_back(std::move(kernels));
-        if (codegen::DefinesIntegrator(module)) {
-            if (auto plugin = codegen::EmitIntegratorPlugin(program, module, "", diags)) {
-                plugins.emplace_back(stem + ".integrator.cpp", std::move(*plugin));
+        if (lower::DefinesIntegrator(module)) {
+            if (auto integrator =
+                    lower::RunIntegratorPasses(program, module, semantics, "", diags, pipeline)) {
+                plugins.emplace_back(stem + ".integrator.cpp",
+                                     codegen::EmitIntegratorPlugin(*integrator));
             }
         }
     }

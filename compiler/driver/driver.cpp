@@ -62,9 +62,8 @@ Subcommand AddCheckCommand(CLI::App& aethc) {
 Subcommand AddCompileCommand(CLI::App& aethc) {
     auto opts = std::make_shared<CompileOptions>();
     CLI::App* cmd = aethc.add_subcommand("compile", "Compile .aeth modules to C++ or LLVM IR");
-    cmd->add_option("files", opts->files, ".aeth modules to compile")->required();
-    cmd->add_option("-o", opts->outputDir, "Directory for the generated files")
-        ->required()
+    cmd->add_option("files", opts->files, ".aeth modules to compile (required)");
+    cmd->add_option("-o", opts->outputDir, "Directory for the generated files (required)")
         ->type_name("DIR");
     cmd->add_option("-I", opts->includeDirs, "Add DIR to the module search path")->type_name("DIR");
     cmd->add_option("--emit", opts->emit, "What to generate")
@@ -82,7 +81,13 @@ Subcommand AddCompileCommand(CLI::App& aethc) {
     cmd->add_option("-O", opts->optLevel, "Optimization level (-O0, -O1, -O2)")
         ->check(CLI::Range(0, 2))
         ->capture_default_str();
-    return {cmd, [opts](std::ostream&, std::ostream& err) { return RunCompile(*opts, err); }};
+    cmd->add_flag("--print-passes", opts->printPasses,
+                  "List the compiler's passes, in order, and exit");
+    cmd->add_option("--dump-after", opts->dumpAfter,
+                    "Print the IR after PASS (see --print-passes) to standard output")
+        ->type_name("PASS");
+    return {cmd,
+            [opts](std::ostream& out, std::ostream& err) { return RunCompile(*opts, out, err); }};
 }
 
 Subcommand AddExplainCommand(CLI::App& aethc) {

@@ -4,6 +4,7 @@
 #include "driver/render_module.h"
 #include "driver/terminal.h"
 #include "frontend/diagnostic_printer.h"
+#include "lower/pipeline.h"
 #include "sema/check.h"
 #include "sema/module_loader.h"
 
@@ -56,7 +57,7 @@ ExitCode RunRender(const RenderOptions& opts, std::ostream& err) {
     DiagnosticsPrinter printer(sources, diags, err);
     const sema::LoadOptions load{ModuleSearchPath(opts.includeDirs), {}, true, {}};
     const sema::Program program = sema::LoadProgram({opts.integrator}, load, sources, diags);
-    sema::CheckProgram(program, diags);
+    const sema::Semantics semantics = sema::CheckProgram(program, diags);
     printer.PrintNew();
     if (diags.ErrorCount() > 0) {
         return ExitCode::UserError;
@@ -64,16 +65,19 @@ ExitCode RunRender(const RenderOptions& opts, std::ostream& err) {
 
     RenderRequest request;
     request.pluginSource = [&]() -> std::optional<std::string> {
-        std::optional<std::string> source = codegen::EmitIntegratorPlugin(program, "", diags);
+        std::optional<lower::ir::Integrator> integrator =
+            program.modules.empty() ? std::nullopt
+                                    : lower::RunIntegratorPasses(program, *program.modules.front(),
+                                                                 semantics, "", diags);
         printer.PrintNew();
         if (diags.ErrorCount() > 0) {
             return std::nullopt;
         }
-        if (!source) {
-            throw std::runtime_error("the integrator backend generated no code and reported no "
+        if (!integrator) {
+            throw std::runtime_error("the integrator passes produced no IR and reported no "
                                      "error");
         }
-        return source;
+        return codegen::EmitIntegratorPlugin(*integrator);
     };
     request.scene = opts.scene;
     request.outputs = opts.outputs;

@@ -35,6 +35,7 @@ void BodyChecker::CheckSignatureAndBody(Body body, const Signature& s, const Blo
     scopes_.emplace_back();
     DeclareParameters(s.parameters);
     returns_ = {s.result ? Visit(*s.result) : types_.Void(), false};
+    program_.semantics.resultTypes[&s] = returns_.type;
     if (block) {
         const Type* tail = CheckBlock(*block);
         if (block->tail) {

@@ -9,6 +9,7 @@
 
 #include "frontend/diagnostics.h"
 #include "sema/module_loader.h"
+#include "sema/semantics.h"
 #include "sema/symbol_index.h"
 #include "sema/type.h"
 
@@ -18,7 +19,10 @@ namespace aether::sema {
 
 // What the checks of a program's modules share.
 struct ProgramTypes {
-    TypeTable types;
+    explicit ProgramTypes(Semantics& s) : types(*s.types), semantics(s) {}
+
+    TypeTable& types;
+    Semantics& semantics; // what the checks decide, for the passes after them
     std::unordered_map<const frontend::Item*, const LoadedModule*> owners; // defining module
     std::unordered_map<const frontend::Item*, const Type*> itemTypes;      // memoized
     std::unordered_map<const frontend::Item*, const Type*> constTypes;     // checked constants

@@ -139,7 +139,12 @@ public:
         : module_(module), program_(program), types_(program.types), diags_(diags),
           importUsed_(module.imports.size()) {}
 
-    using ExprVisitor::Visit;
+    // Every expression's type goes to the semantics tables on its way out.
+    const Type* Visit(const Expr& e) {
+        const Type* t = ExprVisitor::Visit(e);
+        program_.semantics.expressionTypes[&e] = t;
+        return t;
+    }
     using StmtVisitor::Visit;
     using TypeVisitor::Visit;
 
@@ -156,7 +161,7 @@ public:
     const Type* VisitFloatLiteral(const FloatLiteralExpr&) { return types_.Float(); }
     const Type* VisitStringLiteral(const StringLiteralExpr&) { return types_.String(); }
     const Type* VisitBoolLiteral(const BoolLiteralExpr&) { return types_.Bool(); }
-    const Type* VisitName(const NameExpr& e) { return ResolveName(e.name, e.range); }
+    const Type* VisitName(const NameExpr& e) { return ResolveName(e); }
 
     const Type* VisitUnary(const UnaryExpr& e);
 
@@ -255,7 +260,9 @@ private:
     // Checks a block in a scope of its own; its value is the type of its tail, or void.
     const Type* CheckBlock(const Block& block);
 
-    const Type* ResolveName(const std::string& name, SourceRange range);
+    // Resolves a name used as a value, recording what it names in the semantics tables.
+    const Type* ResolveName(const NameExpr& e);
+    void Resolve(const NameExpr& e, Resolution r) { program_.semantics.names[&e] = r; }
 
     // False (after a diagnostic) if `b` may not be used in the current body.
     bool CheckBuiltinContext(const Builtin& b, SourceRange range);

@@ -5,8 +5,10 @@
 
 namespace aether::sema {
 
-void CheckProgram(const Program& program, frontend::DiagnosticEngine& diags, SymbolIndex* index) {
-    ProgramTypes types;
+Semantics CheckProgram(const Program& program, frontend::DiagnosticEngine& diags,
+                       SymbolIndex* index) {
+    Semantics semantics;
+    ProgramTypes types(semantics);
     types.index = index;
     for (const auto& module : program.modules) {
         for (const auto& item : module->ast.items) {
@@ -15,11 +17,12 @@ void CheckProgram(const Program& program, frontend::DiagnosticEngine& diags, Sym
     }
     for (const auto& module : program.modules) {
         if (diags.LimitReached()) {
-            return;
+            return semantics;
         }
         CheckDeclarations(module->ast, diags);
         CheckBodies(*module, types, diags);
     }
+    return semantics;
 }
 
 } // namespace aether::sema

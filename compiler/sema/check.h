@@ -5,12 +5,15 @@
 
 #include "frontend/diagnostics.h"
 #include "sema/module_loader.h"
+#include "sema/semantics.h"
 #include "sema/symbol_index.h"
 
 namespace aether::sema {
 
-// `index`, if given, receives every declaration and use of a name (sema/symbol_index.h).
-void CheckProgram(const Program& program, frontend::DiagnosticEngine& diags,
-                  SymbolIndex* index = nullptr);
+// Returns the checker's tables (sema/semantics.h); they hold for the program only where no error
+// was reported. `index`, if given, receives every declaration and use of a name
+// (sema/symbol_index.h).
+Semantics CheckProgram(const Program& program, frontend::DiagnosticEngine& diags,
+                       SymbolIndex* index = nullptr);
 
 } // namespace aether::sema

@@ -30,6 +30,7 @@ const Type* BodyChecker::VisitCall(const CallExpr& e) {
         if (Local* local = FindLocal(name->name)) {
             local->used = true;
             Index(name->range, local->range, SymbolKind::Local, name->name, local->type);
+            Resolve(*name, {Resolution::Kind::Local, local->range, nullptr, nullptr, nullptr});
             const CallArguments args = CheckArguments(e);
             const Type* t = local->type;
             if (t->Is(TypeKind::Callable)) {
@@ -43,6 +44,7 @@ const Type* BodyChecker::VisitCall(const CallExpr& e) {
         }
         if (const Visible* v = FindItem(name->name, name->range)) {
             IndexItem(name->range, *v);
+            Resolve(*name, {Resolution::Kind::Item, {}, v->item, v->from, nullptr});
             if (const auto* x = v->item->As<ExternItem>(); x && !x->isStrategy) {
                 CheckOpaqueCall(e, "the external function '" + name->name + "'");
             }
@@ -52,6 +54,7 @@ const Type* BodyChecker::VisitCall(const CallExpr& e) {
         if (const Builtin* b = FindBuiltin(name->name)) {
             const bool allowed = CheckBuiltinContext(*b, name->range);
             Index(name->range, std::nullopt, SymbolKind::Builtin, name->name, nullptr);
+            Resolve(*name, {Resolution::Kind::Builtin, {}, nullptr, nullptr, b});
             const CallArguments args = CheckArguments(e);
             if (!allowed) {
                 return types_.Error();
@@ -236,6 +239,26 @@ const Type* BodyChecker::CheckItemCall(const CallExpr& e, const Visible& callee,
                               + Quote(args.types[i]));
         }
     }
+    std::vector<const Expr*> ordered(parameters.size(), nullptr);
+    for (size_t i = 0, next = 0; i < args.syntax.size(); ++i) {
+        const auto& argName = args.syntax[i]->name;
+        const auto it =
+            !argName ? parameters.end()
+                     : std::find_if(parameters.begin(), parameters.end(),
+                                    [&](const auto& p) { return p.first->name == argName->name; });
+        const size_t index = argName ? size_t(it - parameters.begin()) : next++;
+        if (index < ordered.size()) {
+            ordered[index] = args.syntax[i]->value.get();
+        }
+    }
+    if (const Signature* signature = SignatureOf(*callee.item)) {
+        for (size_t i = 0; i < ordered.size(); ++i) {
+            if (!ordered[i]) {
+                ordered[i] = signature->parameters[i].defaultValue.get();
+            }
+        }
+    }
+    program_.semantics.itemCallArguments[&e] = std::move(ordered);
     for (size_t i = 0; i < parameters.size(); ++i) {
         if (!given[i] && !parameters[i].second) {
             Diagnostic& d = diags_.Report(DiagnosticKind::ArgumentMismatch, e.range,

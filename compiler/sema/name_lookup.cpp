@@ -122,6 +122,7 @@ void BodyChecker::IndexAlias(SourceRange use, const std::string& alias, size_t i
 
 void BodyChecker::Declare(const Identifier& name, const Type* type, bool warnIfUnused) {
     Index(name.range, name.range, SymbolKind::Local, name.name, type, nullptr, true);
+    program_.semantics.localTypes[Semantics::Key(name.range)] = type;
     // A later binding of the same name in the same block shadows the earlier one.
     scopes_.back()[name.name] =
         Local{name.range, type, false, warnIfUnused && !name.name.starts_with('_')};
@@ -152,17 +153,22 @@ void BodyChecker::PopScope() {
     scopes_.pop_back();
 }
 
-const Type* BodyChecker::ResolveName(const std::string& name, SourceRange range) {
+const Type* BodyChecker::ResolveName(const NameExpr& e) {
+    const std::string& name = e.name;
+    const SourceRange range = e.range;
     if (Local* local = FindLocal(name)) {
         local->used = true;
         Index(range, local->range, SymbolKind::Local, name, local->type);
+        Resolve(e, {Resolution::Kind::Local, local->range, nullptr, nullptr, nullptr});
         return local->type;
     }
     if (const Visible* v = FindItem(name, range)) {
         IndexItem(range, *v);
+        Resolve(e, {Resolution::Kind::Item, {}, v->item, v->from, nullptr});
         return TypeOfItem(*v);
     }
     if (const Builtin* b = FindBuiltin(name)) {
+        Resolve(e, {Resolution::Kind::Builtin, {}, nullptr, nullptr, b});
         if (!CheckBuiltinContext(*b, range)) {
             return types_.Error();
         }
@@ -177,6 +183,7 @@ const Type* BodyChecker::ResolveName(const std::string& name, SourceRange range)
     }
     if (auto alias = FindAlias(name)) {
         IndexAlias(range, name, *alias);
+        Resolve(e, {Resolution::Kind::Module, {}, nullptr, nullptr, nullptr});
         return types_.Module();
     }
     diags_.Report(DiagnosticKind::UndeclaredName, range,

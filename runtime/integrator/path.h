@@ -20,8 +20,11 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace aether::rt {
@@ -100,6 +103,23 @@ private:
     int32_t count_ = 0;
 };
 
+// An error of the integrator program found while it runs (a full path, an index out of
+// range), with the source position of the operation: the render stops and reports it.
+class IntegratorError : public std::runtime_error {
+public:
+    IntegratorError(const char* where, const std::string& what)
+        : std::runtime_error(std::string(where) + ": error: " + what) {}
+};
+
+// The render was interrupted (Ctrl-C) while an integrator ran: thrown out of the integrator's
+// loops so that none of them, however long, outlasts the interrupt.
+struct RenderInterrupted {};
+
+// What the host lets a running integrator see of the render: whether it was interrupted.
+struct RenderControl {
+    const std::atomic<bool>* interrupted = nullptr;
+};
+
 // What a pixel sample's paths share: the scene, the sampler, the film position, the arena
 // their vertices live in.
 struct PathContext {
@@ -107,8 +127,17 @@ struct PathContext {
     Sampler* sampler;
     Vec2f pFilm;
     PathArena* arena;
+    const RenderControl* control = nullptr;
     // Russian roulette starts at this many segments (Mitsuba's rr_depth).
     int rouletteDepth = 5;
+
+    // Called once per iteration of an integrator's while loops.
+    void CheckInterrupt() const {
+        if (control && control->interrupted
+            && control->interrupted->load(std::memory_order_relaxed)) {
+            throw RenderInterrupted{};
+        }
+    }
 };
 
 class Path {
@@ -130,10 +159,13 @@ public:
     // a ray leaving a scene without environment, Russian roulette, a zero BSDF value — ends
     // the path there, and the failed slot is dropped).
     int64_t Size() const { return failed_ ? vertexCount_ : slotCount_; }
-    // Reserves the next slot (nothing when the path is full).
-    void Append(StrategyId strategy, int64_t x = 0, int64_t y = 0) {
-        if (slotCount_ == kCapacity) {
-            return;
+    // Reserves the next slot; a full path is an error of the integrator, reported at `where`
+    // (its source position).
+    void Append(StrategyId strategy, int64_t x = 0, int64_t y = 0,
+                const char* where = "integrator") {
+        if (slotCount_ == kCapacity) [[unlikely]] {
+            throw IntegratorError(where, "append to a full path (a path holds at most "
+                                             + std::to_string(kCapacity) + " vertices)");
         }
         OwnSlot(slotCount_++) = {strategy, static_cast<int32_t>(x), static_cast<int32_t>(y),
                                  nullptr};

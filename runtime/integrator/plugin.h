@@ -15,8 +15,9 @@
 namespace aether::rt {
 
 struct RenderScene;
+struct RenderControl;
 
-inline constexpr int kIntegratorAbiVersion = 2;
+inline constexpr int kIntegratorAbiVersion = 3;
 
 // One parameter the integrator declares, e.g. `max_depth: int = 6`. The host reads it from the
 // scene's <integrator> node (its Mitsuba name is the same), the command line may override it.
@@ -38,7 +39,10 @@ struct IntegratorPlugin {
     void (*destroy)(void* state);
     // Radiance arriving through film position pFilm (pixels from the top-left corner) of
     // pixel (x, y), drawing its uniforms from `sampler`. Called from many threads at once.
-    Rgb (*radiance)(const void* state, int x, int y, Vec2f pFilm, Sampler* sampler);
+    // Throws IntegratorError (integrator/path.h) for an error of the integrator program, and
+    // RenderInterrupted once control->interrupted is set (control may be null).
+    Rgb (*radiance)(const void* state, int x, int y, Vec2f pFilm, Sampler* sampler,
+                    const RenderControl* control);
 };
 
 } // namespace aether::rt

@@ -46,7 +46,8 @@ Image Render(const RenderOptions& options, const PixelRadianceFunction& radiance
     ProgressBar progress(log, options.progress, all);
     tbb::combinable<EstimatorStats> perThread;
     const auto cancelled = [&] {
-        return options.cancel && options.cancel->load(std::memory_order_relaxed);
+        return (options.cancel && options.cancel->load(std::memory_order_relaxed))
+               || (options.failed && options.failed->load(std::memory_order_relaxed));
     };
 
     const int threads =

@@ -34,6 +34,8 @@ struct RenderOptions {
     // progress, tiles not started at once. The image then holds the mean of the samples each
     // pixel got, black where it got none.
     const std::atomic<bool>* cancel = nullptr;
+    // Set when the radiance function failed: the render stops as it does when cancelled.
+    const std::atomic<bool>* failed = nullptr;
     // When set, receives each pixel's standard error per channel: the samples' standard
     // deviation over the square root of their count (0 with fewer than two samples).
     Image* standardError = nullptr;

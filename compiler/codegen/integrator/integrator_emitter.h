@@ -1,28 +1,15 @@
-// The integrator backend: an integrator of a checked program as the C++ source of a plugin
-// (runtime/integrator/plugin.h) that `aethc render` compiles into a shared object.
+// The integrator back end: integrator IR (lower/integrator_ir.h), after every pass of
+// lower/pipeline.h, as the C++ source of a plugin (runtime/integrator/plugin.h) that
+// `aethc render` compiles into a shared object. It prints the IR and only that: every error
+// was found before it.
 #pragma once
 
-#include "frontend/diagnostics.h"
-#include "sema/module_loader.h"
+#include "lower/integrator_ir.h"
 
-#include <optional>
 #include <string>
-#include <string_view>
 
 namespace aether::codegen {
 
-// The plugin source for the integrator `name` of the program's first root module (an empty
-// name: its only integrator). A missing or ambiguous integrator and constructs the backend
-// cannot translate are errors at their source; the result is then empty.
-std::optional<std::string> EmitIntegratorPlugin(const sema::Program& program, std::string_view name,
-                                                frontend::DiagnosticEngine& diags);
-// The same for one module of the program.
-std::optional<std::string> EmitIntegratorPlugin(const sema::Program& program,
-                                                const sema::LoadedModule& module,
-                                                std::string_view name,
-                                                frontend::DiagnosticEngine& diags);
-
-// Whether the module defines an integrator.
-bool DefinesIntegrator(const sema::LoadedModule& module);
+std::string EmitIntegratorPlugin(const lower::ir::Integrator& integrator);
 
 } // namespace aether::codegen

@@ -49,7 +49,7 @@ TEST_CASE("a plugin compiles, loads and calls a runtime function of the loading 
     void* state = plugin.create(nullptr, values, &error);
     REQUIRE(state);
     aether::rt::Sampler sampler(aether::rt::IndependentSampler(1));
-    const aether::rt::Rgb L = plugin.radiance(state, 3, 4, {3.5f, 4.5f}, &sampler);
+    const aether::rt::Rgb L = plugin.radiance(state, 3, 4, {3.5f, 4.5f}, &sampler, nullptr);
     CHECK(L.r == 0.25f);
     CHECK(L.g == 3);
     CHECK(L.b == 4);

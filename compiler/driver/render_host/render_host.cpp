@@ -7,6 +7,7 @@
 #include "driver/render_host/integrator_parameters.h"
 #include "driver/render_host/interrupt.h"
 #include "film/image_io.h"
+#include "integrator/path.h"
 #include "integrator/render_scene.h"
 #include "render/render_loop.h"
 #include "scene/scene_error.h"
@@ -14,8 +15,11 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <memory>
+#include <mutex>
 #include <ostream>
+#include <string>
 #include <system_error>
 
 namespace aether::driver {
@@ -124,15 +128,35 @@ int Render(const RenderRequest& request, std::ostream& err) {
     if (!request.stderrOutputs.empty()) {
         options.standardError = &standardError;
     }
+    // The first error of the integrator program stops the render; it is reported once.
+    std::atomic<bool> failed{false};
+    std::mutex failureMutex;
+    std::string failure;
     {
         const InterruptScope interrupt;
         options.cancel = &InterruptScope::Flag();
+        options.failed = &failed;
+        const rt::RenderControl control{&InterruptScope::Flag()};
         image = rt::Render(
             options,
             [&](int x, int y, rt::Vec2f pFilm, rt::Sampler& sampler) {
-                return plugin.radiance(state.get(), x, y, pFilm, &sampler);
+                try {
+                    return plugin.radiance(state.get(), x, y, pFilm, &sampler, &control);
+                } catch (const rt::RenderInterrupted&) {
+                    return rt::Rgb(0); // the render loop sees the interrupt itself
+                } catch (const rt::IntegratorError& e) {
+                    const std::lock_guard lock(failureMutex);
+                    if (!failed.exchange(true)) {
+                        failure = e.what();
+                    }
+                    return rt::Rgb(0);
+                }
             },
             err, &stats);
+    }
+    if (failed) {
+        err << failure << "\naethc: the integrator failed: no image written\n";
+        return ToInt(ExitCode::UserError);
     }
     if (!stats.cancelled) {
         WriteImages(request.outputs, image);

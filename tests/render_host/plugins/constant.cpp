@@ -46,7 +46,7 @@ void Destroy(void* state) {
     delete static_cast<State*>(state);
 }
 
-Rgb Radiance(const void* opaque, int x, int y, Vec2f, Sampler*) {
+Rgb Radiance(const void* opaque, int x, int y, Vec2f, Sampler*, const RenderControl*) {
     const State& state = *static_cast<const State*>(opaque);
     if (state.delayMicroseconds > 0) {
         if (!state.started.exchange(true)) {

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-namespace aether::codegen {
+namespace aether::lower {
 
 enum class RuntimeStrategy { SensorPosition, SensorDirection, BsdfBounce, EmitterDirect };
 
@@ -15,7 +15,8 @@ std::optional<RuntimeStrategy> FindRuntimeStrategy(const std::string& name);
 // The most candidate paths one combine<h>(...) takes (runtime/integrator/combine.h,
 // kMaxCombineCandidates; a plugin with more does not compile).
 inline constexpr size_t kMaxCombineCandidates = 64;
-// The C++ enumerator, e.g. "aether::rt::StrategyId::BsdfBounce".
-std::string RuntimeStrategyEnumerator(RuntimeStrategy s);
+// The language's name ("bsdf_bounce") and the runtime's StrategyId enumerator ("BsdfBounce").
+const char* RuntimeStrategyName(RuntimeStrategy s);
+const char* RuntimeStrategyIdentifier(RuntimeStrategy s);
 
-} // namespace aether::codegen
+} // namespace aether::lower

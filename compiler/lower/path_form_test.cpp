@@ -1,11 +1,11 @@
 // Path forms: slicing known strategies clamps as Path::Slice does, slices of a path keep it as
 // their root, and combine's candidates pair only where their slots can be lined up, listing
 // exactly the slots where two of them can differ.
-#include "codegen/integrator/path_form.h"
+#include "lower/path_form.h"
 
 #include <catch2/catch.hpp>
 
-using namespace aether::codegen;
+using namespace aether::lower;
 
 namespace {
 

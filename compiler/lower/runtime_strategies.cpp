@@ -1,9 +1,9 @@
-#include "codegen/integrator/runtime_strategies.h"
+#include "lower/runtime_strategies.h"
 
 #include <array>
 #include <utility>
 
-namespace aether::codegen {
+namespace aether::lower {
 
 namespace {
 
@@ -25,8 +25,12 @@ std::optional<RuntimeStrategy> FindRuntimeStrategy(const std::string& name) {
     return std::nullopt;
 }
 
-std::string RuntimeStrategyEnumerator(RuntimeStrategy s) {
-    return std::string("aether::rt::StrategyId::") + kStrategies[static_cast<size_t>(s)].second;
+const char* RuntimeStrategyName(RuntimeStrategy s) {
+    return kStrategies[static_cast<size_t>(s)].first;
 }
 
-} // namespace aether::codegen
+const char* RuntimeStrategyIdentifier(RuntimeStrategy s) {
+    return kStrategies[static_cast<size_t>(s)].second;
+}
+
+} // namespace aether::lower

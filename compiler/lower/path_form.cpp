@@ -1,8 +1,8 @@
-#include "codegen/integrator/path_form.h"
+#include "lower/path_form.h"
 
 #include <algorithm>
 
-namespace aether::codegen {
+namespace aether::lower {
 
 namespace {
 
@@ -80,4 +80,4 @@ std::optional<CandidatePairing> PairCandidates(const std::vector<PathForm>& form
     return pairing;
 }
 
-} // namespace aether::codegen
+} // namespace aether::lower

@@ -5,7 +5,7 @@
 // the back end can say so instead of leaving the runtime to compare every slot of every pair.
 #pragma once
 
-#include "codegen/integrator/runtime_strategies.h"
+#include "lower/runtime_strategies.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace aether::codegen {
+namespace aether::lower {
 
 // The most slots a path holds (runtime/integrator/path.h, Path::kCapacity): appends to a full
 // path do nothing.
@@ -68,4 +68,4 @@ std::optional<PathForm> SliceForm(const PathForm& path, const std::string& pathN
 // same root from the same begin with lengths of the same base, or all have no root.
 std::optional<CandidatePairing> PairCandidates(const std::vector<PathForm>& forms);
 
-} // namespace aether::codegen
+} // namespace aether::lower
