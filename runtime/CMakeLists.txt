@@ -13,6 +13,7 @@ aether_add_library(aether_rt
         emitter/envmap.cpp
         film/film.cpp
         film/splat_film.cpp
+        film/record_film.cpp
         film/image_io.cpp
         integrator/bsdf_sampling.cpp
         integrator/emitter_table.cpp
@@ -61,6 +62,7 @@ aether_add_unit_tests(aether_rt_tests
         estimator/estimator_test.cpp
         film/film_test.cpp
         film/splat_film_test.cpp
+        film/record_film_test.cpp
         integrator/bsdf_sampling_test.cpp
         integrator/emitter_table_test.cpp
         integrator/path_test.cpp

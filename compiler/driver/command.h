@@ -45,6 +45,7 @@ struct ExplainOptions {
     std::vector<std::string> includeDirs;
     std::string strategy;
     std::string format = "text";
+    bool trace = false; // also list the rules, patterns and matchers of each step
 };
 ExitCode RunExplain(const ExplainOptions& opts, std::ostream& out, std::ostream& err);
 

@@ -104,6 +104,9 @@ Subcommand AddExplainCommand(CLI::App& aethc) {
     cmd->add_option("--format", opts->format, "Output as text, latex or json")
         ->check(CLI::IsMember({"text", "latex", "json"}))
         ->capture_default_str();
+    cmd->add_flag("--trace", opts->trace,
+                  "Also list which simplifier rule, inverter pattern or density matcher produced "
+                  "each step (text format)");
     return {cmd,
             [opts](std::ostream& out, std::ostream& err) { return RunExplain(*opts, out, err); }};
 }

@@ -3,6 +3,7 @@ aether_add_library(aether_lower
         derivation.cpp
         exact_literal.cpp
         strategy_lowering.cpp
+        strategy_calls.cpp
         runtime_strategies.cpp
         path_form.cpp
         integrator_builtins.cpp
@@ -11,6 +12,7 @@ aether_add_library(aether_lower
         integrator_mutator.cpp
         integrator_analysis.cpp
         integrator_lowering.cpp
+        integrator_expressions.cpp
         fuse_contributions.cpp
         slice_views.cpp
         pair_candidates.cpp

@@ -30,6 +30,7 @@ bool Changes(const Stmt& s, const Variable* v, Change change) {
     case StmtKind::Break:
     case StmtKind::Continue:
     case StmtKind::Evaluate:
+    case StmtKind::Record:
         return false;
     }
     return true;

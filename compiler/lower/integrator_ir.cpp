@@ -12,6 +12,8 @@ std::string ToString(const Type& t) {
         return "int";
     case TypeKind::Float:
         return "float";
+    case TypeKind::Vec2:
+        return "vec2";
     case TypeKind::Rgb:
         return "rgb";
     case TypeKind::Vertex:

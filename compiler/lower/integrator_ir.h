@@ -27,6 +27,7 @@ enum class TypeKind : uint8_t {
     Bool,
     Int,
     Float,
+    Vec2,
     Rgb,
     Vertex,
     Path,

@@ -138,6 +138,9 @@ private:
         case StmtKind::ArrayAppend:
             out << "push " << LocalName(*s.variable) << " " << operand(0);
             break;
+        case StmtKind::Record:
+            out << "record " << operand(0) << " " << operand(1);
+            break;
         case StmtKind::Block:
             out << "block";
             nested(s.body);

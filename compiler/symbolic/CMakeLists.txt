@@ -16,6 +16,7 @@ aether_add_library(aether_symbolic
         range.cpp
         pattern.cpp
         simplify.cpp
+        trace.cpp
         simplify_add.cpp
         simplify_mul.cpp
         simplify_pow.cpp

@@ -5,6 +5,7 @@
 #include "symbolic/rational_function.h"
 #include "symbolic/simplify.h"
 #include "symbolic/substitute.h"
+#include "symbolic/trace.h"
 
 #include <algorithm>
 
@@ -128,12 +129,14 @@ Result<Expr> JacobianFactor(Expr output) {
             return DerivationError::At(output,
                                        "a scalar driven by several uniforms has no density");
         }
+        Trace(TraceKind::Matcher, "scalar-derivative");
         const ExprMatrix j = Jacobian({out}, u);
         return SimplifyFully(Pow(Abs(j[0][0]), Rational(-1)));
     }
     // On the unit sphere d omega = |dz d phi| whatever the sign of r, so the density is
     // 1 / |det d(z, phi) / d(u_a, u_b)|: two partials instead of a Gram determinant of six.
     if (auto sphere = MatchSpherical(out); sphere && n == 2) {
+        Trace(TraceKind::Matcher, "spherical-direction");
         Expr det = Determinant(Jacobian({sphere->z, sphere->phi}, u));
         return SimplifyFully(Pow(Abs(SimplifyFully(det)), Rational(-1)));
     }
@@ -161,6 +164,7 @@ Result<Expr> JacobianFactor(Expr output) {
             orthonormal &= g[a][b]->IsLiteral(Rational(a == b ? 1 : 0));
         }
     }
+    Trace(TraceKind::Matcher, k == n ? "linear-frame" : "gram-determinant");
     Expr root;
     if (k == n) {
         // J = W C with W square or of full column rank: sqrt(det(J^T J)) = |det C| sqrt(det G).
@@ -321,6 +325,7 @@ Result<Density> DeriveDensity(Expr output, Expr point) {
     }
     Context& ctx = output->context();
     if (auto hit = MatchPlaneHit(output)) {
+        Trace(TraceKind::Matcher, "plane-hit");
         Result<Expr> direction = JacobianFactor(hit->direction);
         if (!direction) {
             return direction.error();
@@ -337,6 +342,7 @@ Result<Density> DeriveDensity(Expr output, Expr point) {
         return d;
     }
     if (auto mirror = MatchReflection(output)) {
+        Trace(TraceKind::Matcher, "mirror-reflection");
         Result<Expr> half = JacobianFactor(mirror->half);
         if (!half) {
             return half.error();
@@ -358,6 +364,7 @@ Result<Density> DeriveDensity(Expr output, Expr point) {
         return d;
     }
     if (auto refraction = MatchHalfVectorDirection(output)) {
+        Trace(TraceKind::Matcher, "half-vector-direction");
         Result<Expr> half = JacobianFactor(refraction->half);
         if (!half) {
             return half.error();

@@ -5,6 +5,7 @@
 #include "symbolic/ops.h"
 #include "symbolic/simplify.h"
 #include "symbolic/substitute.h"
+#include "symbolic/trace.h"
 
 #include <algorithm>
 #include <bit>
@@ -108,6 +109,7 @@ Result<Inverse> Invert(Expr output, Expr point) {
             if (std::find(inverse.patterns.begin(), inverse.patterns.end(), pattern.name)
                 == inverse.patterns.end()) {
                 inverse.patterns.push_back(pattern.name);
+                Trace(TraceKind::Pattern, pattern.name);
             }
             created += (*r)->size();
             if (created > kMaxStates) {

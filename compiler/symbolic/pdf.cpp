@@ -6,6 +6,7 @@
 #include "symbolic/range.h"
 #include "symbolic/simplify.h"
 #include "symbolic/substitute.h"
+#include "symbolic/trace.h"
 
 #include <algorithm>
 #include <functional>
@@ -328,14 +329,17 @@ Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage,
 }
 
 Result<PdfForm> DerivePdf(Expr output, Expr point, const GuardTolerance& tolerance, Expr accepted) {
+    TracePhase("density");
     Result<Density> density = DeriveDensity(output, point);
     if (!density) {
         return density.error();
     }
+    TracePhase("inverse");
     Result<Inverse> inverse = Invert(output, point);
     if (!inverse) {
         return inverse.error();
     }
+    TracePhase("pdf");
     return AssemblePdf(output, point, *density, *inverse, tolerance, accepted);
 }
 

@@ -3,6 +3,7 @@
 #include "symbolic/mutator.h"
 #include "symbolic/ops.h"
 #include "symbolic/rule.h"
+#include "symbolic/trace.h"
 
 #include <stdexcept>
 #include <unordered_map>
@@ -29,7 +30,7 @@ public:
         }
         // A trace must see every rule fire, so a traced run computes everything afresh.
         std::unordered_map<const Node*, Expr>& known = e->context().SimplifiedForms();
-        if (shared_ && !options_.trace) {
+        if (shared_ && !options_.trace && !DerivationTrace::Active()) {
             if (auto it = known.find(e.get()); it != known.end()) {
                 return it->second;
             }
@@ -78,6 +79,7 @@ private:
                 if (options_.trace) {
                     options_.trace->push_back(rule.name);
                 }
+                Trace(TraceKind::Rule, rule.name);
                 if (++depth_ > kMaxRewriteDepth) {
                     throw std::logic_error("Simplify: rules do not terminate (last: " + rule.name
                                            + ")");

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <utility>
@@ -237,6 +238,34 @@ float Path::Pdf() const {
         pdf *= NodePdf(NodeAt(k));
     }
     return Complete() ? pdf : 0.0f;
+}
+
+void ThrowPathFull(const char* where) {
+    throw IntegratorError(where, "append to a full path (a path holds at most "
+                                     + std::to_string(Path::kCapacity) + " vertices)");
+}
+
+void ThrowInterrupted() {
+    throw RenderInterrupted{};
+}
+
+Vec2f Path::FilmPosition() const {
+    constexpr float kNone = std::numeric_limits<float>::quiet_NaN();
+    if (vertexCount_ < 2 || VertexAt(0).kind != Vertex::Kind::Sensor) {
+        return {kNone, kNone};
+    }
+    const Slot& slot = SlotAt(1);
+    if (slot.strategy == StrategyId::SensorDirection) {
+        // The raster position SampleSensorDirection sampled through, exactly.
+        return {static_cast<float>(slot.x) + (context_->pFilm.x - std::floor(context_->pFilm.x)),
+                static_cast<float>(slot.y) + (context_->pFilm.y - std::floor(context_->pFilm.y))};
+    }
+    if (VertexAt(1).kind != Vertex::Kind::Surface) {
+        return {kNone, kNone};
+    }
+    const std::optional<Vec2f> raster =
+        context_->scene->camera.RasterPosition(VertexAt(1).p, VertexAt(0).p);
+    return raster ? *raster : Vec2f{kNone, kNone};
 }
 
 Rgb Path::ContributionWithoutMemo() const {

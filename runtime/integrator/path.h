@@ -13,6 +13,7 @@
 #pragma once
 
 #include "bsdf/material.h"
+#include "film/record_film.h"
 #include "integrator/render_scene.h"
 #include "integrator/vertex.h"
 #include "math/rgb.h"
@@ -115,9 +116,15 @@ public:
 // loops so that none of them, however long, outlasts the interrupt.
 struct RenderInterrupted {};
 
-// What the host lets a running integrator see of the render: whether it was interrupted.
+// Out of line and cold, so that the inline operations that check for them stay small.
+[[noreturn]] void ThrowPathFull(const char* where);
+[[noreturn]] void ThrowInterrupted();
+
+// What the host lets a running integrator see of the render: whether it was interrupted, and
+// the film that `film.record` adds to (null where the integrator records nothing).
 struct RenderControl {
     const std::atomic<bool>* interrupted = nullptr;
+    RecordFilm* records = nullptr;
 };
 
 // What a pixel sample's paths share: the scene, the sampler, the film position, the arena
@@ -128,14 +135,22 @@ struct PathContext {
     Vec2f pFilm;
     PathArena* arena;
     const RenderControl* control = nullptr;
+    SampleRecords* records = nullptr; // this sample's film.record calls
     // Russian roulette starts at this many segments (Mitsuba's rr_depth).
     int rouletteDepth = 5;
+
+    // film.record(p, value): a contribution to the pixel that film position p lies in.
+    void Record(Vec2f p, const Rgb& value) const {
+        if (records) {
+            records->Record(p, value);
+        }
+    }
 
     // Called once per iteration of an integrator's while loops.
     void CheckInterrupt() const {
         if (control && control->interrupted
-            && control->interrupted->load(std::memory_order_relaxed)) {
-            throw RenderInterrupted{};
+            && control->interrupted->load(std::memory_order_relaxed)) [[unlikely]] {
+            ThrowInterrupted();
         }
     }
 };
@@ -164,8 +179,7 @@ public:
     void Append(StrategyId strategy, int64_t x = 0, int64_t y = 0,
                 const char* where = "integrator") {
         if (slotCount_ == kCapacity) [[unlikely]] {
-            throw IntegratorError(where, "append to a full path (a path holds at most "
-                                             + std::to_string(kCapacity) + " vertices)");
+            ThrowPathFull(where);
         }
         OwnSlot(slotCount_++) = {strategy, static_cast<int32_t>(x), static_cast<int32_t>(y),
                                  nullptr};
@@ -174,7 +188,17 @@ public:
     void Sample();
 
     const Vertex& operator[](int64_t i) const { return VertexAt(static_cast<int>(i)); }
-    const Vertex& Back() const { return VertexAt(vertexCount_ - 1); }
+    const Vertex& Back() const {
+        if (vertexCount_ == 0) [[unlikely]] {
+            throw IntegratorError("integrator", "back() of a path without vertices");
+        }
+        return VertexAt(vertexCount_ - 1);
+    }
+    // project(path): the film position (pixels, origin top-left) where the path's second vertex
+    // is seen from its first, a point on the lens: for a camera ray through a pixel, the film
+    // position it was sampled through; NaN where the path does not start at the sensor or its
+    // second vertex maps outside the film (a splat there is dropped).
+    Vec2f FilmPosition() const;
     // Slots [i, j) (clamped to the path), sharing their vertices with this path; memos stay
     // valid for prefixes (i = 0).
     Path Slice(int64_t i, int64_t j) const;

@@ -112,7 +112,7 @@ struct Setup {
 
     explicit Setup(const std::string& xml, int rouletteDepth = 5)
         : scene(BuildRenderScene(LoadSceneDescriptionFromString(xml, "paths.xml"))) {
-        context = {scene.get(), &sampler, {0, 0}, arena.get(), nullptr, rouletteDepth};
+        context = {scene.get(), &sampler, {0, 0}, arena.get(), nullptr, nullptr, rouletteDepth};
     }
     // Starts pixel sample k: its own pixel and stream, a film position jittered in the pixel.
     void Start(int k) {

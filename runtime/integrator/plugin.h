@@ -33,6 +33,9 @@ struct IntegratorPlugin {
     const char* name;
     int parameterCount;
     const IntegratorParameterInfo* parameters;
+    // Whether the integrator records contributions with film.record: the host then gives it a
+    // film of its own (RenderControl::records, film/record_film.h) and adds it to the image.
+    bool records;
     // The integrator's state for one render of `scene`; values[i] is parameters[i]'s value.
     // Returns null and sets *error for a scene the integrator cannot render.
     void* (*create)(const RenderScene* scene, const double* values, std::string* error);

@@ -24,6 +24,10 @@ endfunction()
 
 aether_image_test(cornell-box.path path ${aether_cornell}
     --reference cornell-box --resolution 128x128 --max-depth 8 --spp 512)
+# Every contribution through film.record (at the film position its path projects to): the
+# same reference.
+aether_image_test(cornell-box.path-record path_record ${aether_cornell}
+    --reference cornell-box --resolution 128x128 --max-depth 8 --spp 512)
 # Embree's fast traversal, which Mitsuba renders with, against the same reference.
 aether_image_test(cornell-box.path.fast-traversal path ${aether_cornell}
     --reference cornell-box --resolution 128x128 --max-depth 8 --spp 512 --fast-traversal)
@@ -41,6 +45,11 @@ aether_image_test(rough-glass.path path ${aether_scenes}/rough-glass.xml
 # Exact values: radiance 1 at unlimited depth; 1/2 + 1/2 · 1/2 = 0.75 with one bounce.
 aether_image_test(furnace.path path ${aether_scenes}/furnace.xml --furnace 1 --max-depth -1
     --spp 256)
+# Depths past a path's capacity (64 vertices) render as -1 does, and end.
+aether_image_test(furnace.path.depth-64 path ${aether_scenes}/furnace.xml --furnace 1
+    --max-depth 64 --spp 256)
+aether_image_test(furnace.path.depth-1000 path ${aether_scenes}/furnace.xml --furnace 1
+    --max-depth 1000 --spp 256)
 aether_image_test(furnace.direct direct ${aether_scenes}/furnace.xml --furnace 0.75 --spp 256)
 # The path tracer limited to one bounce and the direct-lighting integrator estimate the same.
 aether_image_test(direct-agrees-with-path path ${aether_cornell} --against

@@ -63,6 +63,8 @@ std::string CppPrinter::TypeName(const Type& t) const {
         return "int64_t";
     case TypeKind::Float:
         return "float";
+    case TypeKind::Vec2:
+        return "aether::rt::Vec2f";
     case TypeKind::Rgb:
         return "aether::rt::Rgb";
     case TypeKind::Vertex:
@@ -137,6 +139,8 @@ std::string CppPrinter::Expression(const Expr& e) {
         return operand(0) + ".Pdf()";
     case ExprKind::PathIntegrand:
         return "(" + operand(0) + ").Integrand()";
+    case ExprKind::PathProject:
+        return "(" + operand(0) + ").FilmPosition()";
     case ExprKind::PathContribution:
         return "(" + operand(0) + ").Contribution()";
     case ExprKind::CandidatePath:
@@ -160,6 +164,17 @@ std::string CppPrinter::Expression(const Expr& e) {
 }
 
 namespace {
+
+bool Records(const Body& body) {
+    return std::any_of(body.begin(), body.end(), [](const StmtPtr& s) {
+        return s->kind == StmtKind::Record || Records(s->body) || Records(s->otherwise);
+    });
+}
+
+bool Records(const Integrator& integrator) {
+    return std::any_of(integrator.functions.begin(), integrator.functions.end(),
+                       [](const lower::ir::Function& f) { return Records(f.body); });
+}
 
 // The statement's source position as a C++ string literal, for the runtime's errors.
 std::string Where(const Stmt& s) {
@@ -275,6 +290,9 @@ void CppPrinter::Statement(const Stmt& s, int indent) {
         out_ << pad << NameOf(*s.variable) << ".Append(" << operand(0) << ", " << Where(s)
              << ");\n";
         return;
+    case StmtKind::Record:
+        out_ << pad << "context.Record(" << operand(0) << ", " << operand(1) << ");\n";
+        return;
     case StmtKind::Block:
         out_ << pad << "{\n";
         Statements(s.body, indent + 1);
@@ -365,16 +383,17 @@ std::string CppPrinter::Plugin() {
            "aether::rt::Sampler* sampler, const aether::rt::RenderControl* control) {\n"
         << "    const State& state = *static_cast<const State*>(opaque);\n"
         << "    aether::rt::PathArena arena;\n"
+        << "    aether::rt::SampleRecords records(control ? control->records : nullptr);\n"
         << "    const aether::rt::PathContext context{state.scene, sampler, pFilm, &arena, "
-           "control};\n";
+           "control, &records};\n";
     if (pixel.result.Is(TypeKind::Rgb)) {
         out << "    return Pixel(state.params, context, x, y);\n}\n\n";
     } else {
         out << "    Pixel(state.params, context, x, y);\n    return aether::rt::Rgb(0);\n}\n\n";
     }
     out << "const aether::rt::IntegratorPlugin kPlugin{aether::rt::kIntegratorAbiVersion, \""
-        << integrator_.name << "\", " << integrator_.parameters.size()
-        << ", kParameters, Create, Destroy, Radiance};\n\n"
+        << integrator_.name << "\", " << integrator_.parameters.size() << ", kParameters, "
+        << (Records(integrator_) ? "true" : "false") << ", Create, Destroy, Radiance};\n\n"
         << "} // namespace\n\n"
         << "extern \"C\" const aether::rt::IntegratorPlugin* aether_integrator_plugin() {\n"
         << "    return &kPlugin;\n}\n";

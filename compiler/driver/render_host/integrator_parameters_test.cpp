@@ -20,7 +20,7 @@ const Info kParameters[] = {
 };
 // Only the name and the parameters are read.
 const rt::IntegratorPlugin kPlugin = {
-    rt::kIntegratorAbiVersion, "path", 3, kParameters, nullptr, nullptr, nullptr};
+    rt::kIntegratorAbiVersion, "path", 3, kParameters, false, nullptr, nullptr, nullptr};
 
 rt::IntegratorDesc Integrator(const std::string& xml) {
     return rt::LoadSceneDescriptionFromString("<scene version=\"3.0.0\">\n" + xml + "</scene>",
@@ -51,7 +51,7 @@ TEST_CASE("the command line's --max-depth overrides the scene's max_depth", "[re
           == std::vector<double>{7, 0.5, 0});
     CHECK(Read("", 2) == std::vector<double>{2, 0.5, 0});
     const rt::IntegratorPlugin noDepth = {
-        rt::kIntegratorAbiVersion, "path", 1, kParameters + 1, nullptr, nullptr, nullptr};
+        rt::kIntegratorAbiVersion, "path", 1, kParameters + 1, false, nullptr, nullptr, nullptr};
     std::vector<std::string> warnings;
     CHECK_THROWS_AS(ReadIntegratorParameters(noDepth, Integrator(""), 3, warnings),
                     driver::HostError);

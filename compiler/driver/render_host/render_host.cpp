@@ -132,11 +132,16 @@ int Render(const RenderRequest& request, std::ostream& err) {
     std::atomic<bool> failed{false};
     std::mutex failureMutex;
     std::string failure;
+    std::unique_ptr<rt::RecordFilm> records;
     {
         const InterruptScope interrupt;
         options.cancel = &InterruptScope::Flag();
         options.failed = &failed;
-        const rt::RenderControl control{&InterruptScope::Flag()};
+        // film.record goes to a film of its own, added to the image at the end.
+        if (plugin.records) {
+            records = std::make_unique<rt::RecordFilm>(options.width, options.height);
+        }
+        const rt::RenderControl control{&InterruptScope::Flag(), records.get()};
         image = rt::Render(
             options,
             [&](int x, int y, rt::Vec2f pFilm, rt::Sampler& sampler) {
@@ -157,6 +162,11 @@ int Render(const RenderRequest& request, std::ostream& err) {
     if (failed) {
         err << failure << "\naethc: the integrator failed: no image written\n";
         return ToInt(ExitCode::UserError);
+    }
+    // Recorded contributions over the samples per pixel (an interrupted render's by the samples
+    // it asked for, so its partial image is darker where records are).
+    if (records) {
+        records->AddTo(image, options.standardError, options.samplesPerPixel);
     }
     if (!stats.cancelled) {
         WriteImages(request.outputs, image);

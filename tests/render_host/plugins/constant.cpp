@@ -61,7 +61,7 @@ Rgb Radiance(const void* opaque, int x, int y, Vec2f, Sampler*, const RenderCont
 }
 
 const IntegratorPlugin kPlugin = {
-    kIntegratorAbiVersion, "constant", 3, kParameters, Create, Destroy, Radiance};
+    kIntegratorAbiVersion, "constant", 3, kParameters, false, Create, Destroy, Radiance};
 
 } // namespace
 
