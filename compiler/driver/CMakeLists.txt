@@ -10,7 +10,6 @@ aether_add_library(aether_driver
         not_implemented.cpp
         check_command.cpp
         compile_command.cpp
-        strategy_derivation.cpp
         output_file.cpp
         explain_command.cpp
         explanation.cpp

@@ -3,11 +3,11 @@
 #include "driver/command.h"
 #include "driver/module_search_path.h"
 #include "driver/output_file.h"
-#include "driver/strategy_derivation.h"
 #include "driver/terminal.h"
 #include "frontend/diagnostic_printer.h"
 #include "lower/integrator_lowering.h"
 #include "lower/pipeline.h"
+#include "lower/strategy_derivation.h"
 #include "sema/check.h"
 #include "sema/module_loader.h"
 
@@ -33,24 +33,6 @@ std::string Identifier(const std::string& stem) {
         s += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
     }
     return s.empty() || std::isdigit(static_cast<unsigned char>(s[0])) ? "m_" + s : s;
-}
-
-// The signature as written: the strategy's source text up to its body.
-std::string Declaration(const frontend::StrategyItem& s, const frontend::SourceFile& file) {
-    const std::string_view text =
-        file.Text().substr(s.range.begin.offset, s.body->range.begin.offset - s.range.begin.offset);
-    std::string d;
-    for (const char c : text) {
-        if (c == '\n' || c == '\r' || c == '\t') {
-            d += ' ';
-        } else {
-            d += c;
-        }
-    }
-    while (!d.empty() && d.back() == ' ') {
-        d.pop_back();
-    }
-    return d;
 }
 
 // Make syntax: "target target: prerequisite ...", spaces escaped.
@@ -145,38 +127,9 @@ ExitCode RunCompile(const CompileOptions& opts, std::ostream& out, std::ostream&
             if (!strategy) {
                 continue;
             }
-            auto derived = DeriveStrategy(*strategy, module, ctx, map, diags, tolerance);
-            if (!derived) {
-                continue;
+            if (auto k = lower::DeriveKernel(*strategy, module, ctx, map, diags, tolerance)) {
+                kernels.strategies.push_back(std::move(*k));
             }
-            const auto at = module.file->Position(strategy->range.begin.offset);
-            codegen::cpp::StrategyKernel k;
-            k.name = strategy->name.name;
-            k.location =
-                fs::path(module.file->Name()).filename().string() + ":" + std::to_string(at.line);
-            k.declaration = Declaration(*strategy, *module.file);
-            k.uniformCount = derived->lowered.uniformCount;
-            k.parameters = derived->lowered.parameters;
-            k.tables = derived->lowered.tables;
-            k.point = derived->point;
-            for (std::size_t b = 0; b < derived->forms.size(); ++b) {
-                const lower::LoweredBranch& branch = derived->lowered.branches[b];
-                codegen::cpp::KernelBranch kb;
-                for (const lower::DiscreteChoice& c : branch.choices) {
-                    kb.choices.push_back({c.dimension, c.weights, c.outcome});
-                }
-                for (const lower::TableWarp& w : branch.warps) {
-                    kb.warps.push_back({w.table, w.dimension, w.count});
-                }
-                kb.probability = lower::ChoiceProbability(branch, ctx);
-                kb.output = branch.output;
-                kb.dimensions = branch.dimensions;
-                kb.accepted = branch.accepted;
-                kb.form = derived->forms[b];
-                k.branches.push_back(std::move(kb));
-            }
-            k.oneToOne = derived->oneToOne;
-            kernels.strategies.push_back(std::move(k));
         }
         modules.push_back(std::move(kernels));
         if (lower::DefinesIntegrator(module)) {

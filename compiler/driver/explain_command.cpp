@@ -1,9 +1,9 @@
 #include "driver/command.h"
 #include "driver/explanation.h"
 #include "driver/module_search_path.h"
-#include "driver/strategy_derivation.h"
 #include "driver/terminal.h"
 #include "frontend/diagnostic_printer.h"
+#include "lower/strategy_derivation.h"
 #include "sema/check.h"
 #include "sema/module_loader.h"
 #include "symbolic/trace.h"
@@ -102,8 +102,8 @@ ExitCode RunExplain(const ExplainOptions& opts, std::ostream& out, std::ostream&
         tracing.emplace(trace);
         symbolic::TracePhase("sample");
     }
-    const std::optional<DerivedStrategy> derived =
-        DeriveStrategy(*strategy, module, ctx, map, diags);
+    const std::optional<lower::DerivedStrategy> derived =
+        lower::DeriveStrategy(*strategy, module, ctx, map, diags);
     tracing.reset();
     if (!derived) {
         return finish(ExitCode::UserError);

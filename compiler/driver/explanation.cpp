@@ -281,7 +281,7 @@ std::string StrategyLocation(const frontend::StrategyItem& strategy,
     return file.Name() + ":" + std::to_string(at.line);
 }
 
-void WriteExplanation(const DerivedStrategy& derived, const std::string& location,
+void WriteExplanation(const lower::DerivedStrategy& derived, const std::string& location,
                       ExplanationFormat format, std::ostream& out) {
     const bool latex = format == ExplanationFormat::Latex;
     std::vector<Explanation> branches;

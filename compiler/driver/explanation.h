@@ -2,8 +2,8 @@
 // as text, LaTeX or JSON. The language server's hover shows the text form.
 #pragma once
 
-#include "driver/strategy_derivation.h"
 #include "frontend/source_manager.h"
+#include "lower/strategy_derivation.h"
 
 #include <iosfwd>
 #include <string>
@@ -16,7 +16,7 @@ enum class ExplanationFormat { Text, Latex, Json };
 std::string StrategyLocation(const frontend::StrategyItem& strategy,
                              const frontend::SourceFile& file);
 
-void WriteExplanation(const DerivedStrategy& derived, const std::string& location,
+void WriteExplanation(const lower::DerivedStrategy& derived, const std::string& location,
                       ExplanationFormat format, std::ostream& out);
 
 } // namespace aether::driver

@@ -17,6 +17,7 @@ aether_add_library(aether_lower
         slice_views.cpp
         pair_candidates.cpp
         pipeline.cpp
+        strategy_derivation.cpp
     DEPENDS aether_sema aether_symbolic)
 
 aether_add_unit_tests(aether_lower_tests

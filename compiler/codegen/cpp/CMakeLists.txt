@@ -9,7 +9,7 @@ aether_add_library(aether_codegen_cpp
         pdf_emitter.cpp
         invert_emitter.cpp
         cpp_emitter.cpp
-    DEPENDS aether_symbolic)
+    DEPENDS aether_lower aether_symbolic)
 
 aether_add_unit_tests(aether_codegen_cpp_tests
     SOURCES expression_emitter_test.cpp

@@ -14,6 +14,7 @@
 #pragma once
 
 #include "codegen/cpp/expression_emitter.h"
+#include "lower/strategy_kernel.h"
 #include "symbolic/pdf.h"
 
 #include <map>
@@ -22,47 +23,12 @@
 
 namespace aether::codegen::cpp {
 
-// A discrete choice on a branch's way: the uniform dimension it draws, its items' weights and
-// the item the branch takes.
-struct KernelChoice {
-    int dimension = 0;
-    std::vector<symbolic::Expr> weights;
-    int outcome = 0;
-};
-
-// A table's sample on a branch's way: the dimensions [dimension, dimension + count) are
-// warped by the table parameter `table` before the map reads them.
-struct KernelWarp {
-    std::string table;
-    int dimension = 0;
-    int count = 1;
-};
-
-// One combination of choices: its continuous map in the engine's uniforms u0, u1, ..., which
-// stand for the strategy's dimensions `dimensions`, the probability of its choices, its pdf.
-struct KernelBranch {
-    std::vector<KernelChoice> choices;
-    std::vector<KernelWarp> warps;
-    symbolic::Expr probability;
-    symbolic::Expr output;
-    std::vector<int> dimensions;
-    symbolic::PdfForm form;
-    symbolic::Expr accepted; // its require(...)s in the engine's uniforms; null without
-};
-
-struct StrategyKernel {
-    std::string name;        // as in the source: cosine_hemisphere
-    std::string location;    // where it is defined: hemisphere.aeth:13
-    std::string declaration; // its signature as written, for the comment
-    int uniformCount = 0;
-    std::vector<symbolic::Expr> parameters; // in declaration order
-    std::map<std::string, int> tables;      // the parameters that are tables: their dimension
-    symbolic::Expr point;
-    std::vector<KernelBranch> branches; // one, without choices, for most strategies
-    bool oneToOne = false; // the choices' probability times the density at the sample is the pdf
-
-    symbolic::Shape OutputShape() const { return point->shape(); }
-};
+// What a strategy is to this back end: lower/strategy_kernel.h, which the strategy passes
+// produce.
+using lower::KernelBranch;
+using lower::KernelChoice;
+using lower::KernelWarp;
+using lower::StrategyKernel;
 
 struct ModuleKernels {
     std::string source;       // the .aeth file, as named on the command line

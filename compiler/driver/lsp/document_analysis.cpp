@@ -3,7 +3,7 @@
 #include "driver/explanation.h"
 #include "driver/lsp/json_rpc.h"
 #include "driver/lsp/uri.h"
-#include "driver/strategy_derivation.h"
+#include "lower/strategy_derivation.h"
 #include "sema/check.h"
 
 #include <algorithm>
@@ -172,8 +172,8 @@ std::string DocumentAnalysis::DerivedDensity(const frontend::Item& item) const {
     symbolic::Context ctx;
     lower::SourceMap map;
     frontend::DiagnosticEngine diags;
-    const std::optional<DerivedStrategy> derived =
-        DeriveStrategy(*strategy, *owner, ctx, map, diags);
+    const std::optional<lower::DerivedStrategy> derived =
+        lower::DeriveStrategy(*strategy, *owner, ctx, map, diags);
     if (!derived) {
         std::string reason = "its density cannot be derived";
         for (const frontend::Diagnostic& d : diags.Diagnostics()) {

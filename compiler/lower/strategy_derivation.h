@@ -1,10 +1,12 @@
-// The derivation step `explain` and `compile` share: a checked strategy lowered to the symbolic
-// engine, its user-supplied inverse verified (or an inverse derived), and its pdf formed, with
-// every failure reported as a diagnostic at its source.
+// The strategy passes of lower/pipeline.h that `explain` and `compile` share: a checked strategy
+// lowered to the symbolic engine (lower-strategy), its user-supplied inverse verified (or an
+// inverse derived) and its pdf formed (derive-density), with every failure reported as a
+// diagnostic at its source.
 #pragma once
 
 #include "frontend/ast.h"
 #include "frontend/diagnostics.h"
+#include "lower/strategy_kernel.h"
 #include "lower/strategy_lowering.h"
 #include "sema/module_loader.h"
 #include "symbolic/pdf.h"
@@ -12,7 +14,7 @@
 #include <optional>
 #include <vector>
 
-namespace aether::driver {
+namespace aether::lower {
 
 struct DerivedStrategy {
     const frontend::StrategyItem* item = nullptr;
@@ -31,4 +33,12 @@ DeriveStrategy(const frontend::StrategyItem& strategy, const sema::LoadedModule&
                symbolic::Context& ctx, lower::SourceMap& map, frontend::DiagnosticEngine& diags,
                const symbolic::GuardTolerance& tolerance = symbolic::GuardTolerance::Double());
 
-} // namespace aether::driver
+// The strategy passes, in order, for a back end: DeriveStrategy, then the strategy as a kernel
+// (lower/strategy_kernel.h) with its name, "file:line" and signature as written. Reports to
+// `diags` and returns nothing when the strategy cannot be derived.
+std::optional<StrategyKernel>
+DeriveKernel(const frontend::StrategyItem& strategy, const sema::LoadedModule& module,
+             symbolic::Context& ctx, SourceMap& map, frontend::DiagnosticEngine& diags,
+             const symbolic::GuardTolerance& tolerance = symbolic::GuardTolerance::Double());
+
+} // namespace aether::lower

@@ -1,13 +1,14 @@
-#include "driver/strategy_derivation.h"
+#include "lower/strategy_derivation.h"
 
 #include "lower/derivation.h"
 #include "symbolic/printer.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
-namespace aether::driver {
+namespace aether::lower {
 namespace {
 
 std::string Tuple(const std::vector<double>& values) {
@@ -132,4 +133,61 @@ std::optional<DerivedStrategy> DeriveStrategy(const frontend::StrategyItem& stra
     return result;
 }
 
-} // namespace aether::driver
+namespace {
+
+// The signature as written: the strategy's source text up to its body, on one line.
+std::string Declaration(const frontend::StrategyItem& s, const frontend::SourceFile& file) {
+    const std::string_view text =
+        file.Text().substr(s.range.begin.offset, s.body->range.begin.offset - s.range.begin.offset);
+    std::string d;
+    for (const char c : text) {
+        d += c == '\n' || c == '\r' || c == '\t' ? ' ' : c;
+    }
+    while (!d.empty() && d.back() == ' ') {
+        d.pop_back();
+    }
+    return d;
+}
+
+} // namespace
+
+std::optional<StrategyKernel> DeriveKernel(const frontend::StrategyItem& strategy,
+                                           const sema::LoadedModule& module, symbolic::Context& ctx,
+                                           SourceMap& map, frontend::DiagnosticEngine& diags,
+                                           const symbolic::GuardTolerance& tolerance) {
+    std::optional<DerivedStrategy> derived =
+        DeriveStrategy(strategy, module, ctx, map, diags, tolerance);
+    if (!derived) {
+        return std::nullopt;
+    }
+    const auto at = module.file->Position(strategy.range.begin.offset);
+    StrategyKernel k;
+    k.name = strategy.name.name;
+    k.location = std::filesystem::path(module.file->Name()).filename().string() + ":"
+                 + std::to_string(at.line);
+    k.declaration = Declaration(strategy, *module.file);
+    k.uniformCount = derived->lowered.uniformCount;
+    k.parameters = derived->lowered.parameters;
+    k.tables = derived->lowered.tables;
+    k.point = derived->point;
+    for (std::size_t b = 0; b < derived->forms.size(); ++b) {
+        const LoweredBranch& branch = derived->lowered.branches[b];
+        KernelBranch kb;
+        for (const DiscreteChoice& c : branch.choices) {
+            kb.choices.push_back({c.dimension, c.weights, c.outcome});
+        }
+        for (const TableWarp& w : branch.warps) {
+            kb.warps.push_back({w.table, w.dimension, w.count});
+        }
+        kb.probability = ChoiceProbability(branch, ctx);
+        kb.output = branch.output;
+        kb.dimensions = branch.dimensions;
+        kb.accepted = branch.accepted;
+        kb.form = derived->forms[b];
+        k.branches.push_back(std::move(kb));
+    }
+    k.oneToOne = derived->oneToOne;
+    return k;
+}
+
+} // namespace aether::lower
