@@ -254,6 +254,18 @@ ir::ExprPtr Lowering::Method(const MemberExpr& m, const CallExpr& e) {
         if (name == "pdf") {
             return ir::MakeExpr(K::PathPdf, Type::Of(TypeKind::Float), {base});
         }
+        if (name == "concat" || name == "reverse") {
+            std::vector<ir::ExprPtr> operands = {base};
+            for (ir::ExprPtr& a : Arguments(e)) {
+                operands.push_back(std::move(a));
+            }
+            auto x = std::make_shared<ir::Expr>(
+                *ir::MakeExpr(name == "concat" ? K::PathConcat : K::PathReverse,
+                              Type::Of(TypeKind::Path), std::move(operands)));
+            const ir::Location at = LocationOf(e.range);
+            x->spelling = at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column);
+            return x;
+        }
         if (name == "slice") {
             std::vector<ir::ExprPtr> operands = {base};
             for (ir::ExprPtr& a : Arguments(e)) {

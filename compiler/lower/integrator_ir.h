@@ -95,7 +95,7 @@ struct Expr {
     Type type;
     std::vector<ExprPtr> operands;
     int64_t integer = 0;                // IntLiteral, BoolLiteral, Parameter, Call, TupleElement
-    std::string spelling;               // FloatLiteral
+    std::string spelling;               // FloatLiteral; PathConcat, PathReverse: file:line:col
     const Variable* variable = nullptr; // Local
     UnaryOp unaryOp = UnaryOp::Negate;  // Unary
     BinaryOp binaryOp = BinaryOp::Add;  // Binary

@@ -189,6 +189,7 @@ void Path::CopyFrom(const Path& other) {
     slotCount_ = other.slotCount_;
     vertexCount_ = other.vertexCount_;
     failed_ = other.failed_;
+    joined_ = other.joined_;
     CopySlots(other, 0, other.slotCount_, 0);
     shared_ = nullptr;
     sharedCount_ = 0;
@@ -233,6 +234,9 @@ void Path::Sample() {
 }
 
 float Path::Pdf() const {
+    if (joined_) {
+        ThrowJoined(joined_, "pdf()");
+    }
     float pdf = 1;
     for (int k = 0; k < vertexCount_; ++k) {
         pdf *= NodePdf(NodeAt(k));
@@ -243,6 +247,42 @@ float Path::Pdf() const {
 void ThrowPathFull(const char* where) {
     throw IntegratorError(where, "append to a full path (a path holds at most "
                                      + std::to_string(Path::kCapacity) + " vertices)");
+}
+
+void ThrowJoined(const char* where, const char* operation) {
+    throw IntegratorError(where, std::string(operation)
+                                     + " of a joined path (concat, reverse) is not available yet: "
+                                       "the densities of reversed strategies are not derived");
+}
+
+Path Path::Concat(const Path& other, const char* where) const {
+    if ((!failed_ && vertexCount_ < slotCount_)
+        || (!other.failed_ && other.vertexCount_ < other.slotCount_)) {
+        throw IntegratorError(where, "concat of a path with slots not sampled yet");
+    }
+    if (vertexCount_ + other.vertexCount_ > kCapacity) {
+        throw IntegratorError(where, "concat of paths longer together than a path holds ("
+                                         + std::to_string(kCapacity) + " vertices)");
+    }
+    Path p(*context_);
+    p.CopySlots(*this, 0, vertexCount_, 0);
+    p.CopySlots(other, 0, other.vertexCount_, vertexCount_);
+    p.slotCount_ = p.vertexCount_ = vertexCount_ + other.vertexCount_;
+    p.joined_ = where;
+    return p;
+}
+
+Path Path::Reverse(const char* where) const {
+    if (!failed_ && vertexCount_ < slotCount_) {
+        throw IntegratorError(where, "reverse of a path with slots not sampled yet");
+    }
+    Path p(*context_);
+    for (int i = 0; i < vertexCount_; ++i) {
+        p.OwnSlot(i) = SlotAt(vertexCount_ - 1 - i);
+    }
+    p.slotCount_ = p.vertexCount_ = vertexCount_;
+    p.joined_ = where;
+    return p;
 }
 
 void ThrowInterrupted() {
@@ -551,6 +591,9 @@ float Path::PendingPdf(const PathNode& node) const {
 }
 
 float Path::StrategyPdf(StrategyId strategy, int64_t index) const {
+    if (joined_) {
+        ThrowJoined(joined_, "a strategy's density");
+    }
     const int i = static_cast<int>(index);
     return i >= 0 && i < vertexCount_ ? DensityAt(strategy, i) : 0.0f;
 }

@@ -118,6 +118,8 @@ struct RenderInterrupted {};
 
 // Out of line and cold, so that the inline operations that check for them stay small.
 [[noreturn]] void ThrowPathFull(const char* where);
+// An operation a joined path (concat, reverse) does not have yet, at the join's position.
+[[noreturn]] void ThrowJoined(const char* where, const char* operation);
 [[noreturn]] void ThrowInterrupted();
 
 // What the host lets a running integrator see of the render: whether it was interrupted, and
@@ -181,6 +183,9 @@ public:
         if (slotCount_ == kCapacity) [[unlikely]] {
             ThrowPathFull(where);
         }
+        if (joined_) [[unlikely]] {
+            ThrowJoined(joined_, "append");
+        }
         OwnSlot(slotCount_++) = {strategy, static_cast<int32_t>(x), static_cast<int32_t>(y),
                                  nullptr};
     }
@@ -209,6 +214,15 @@ public:
     // is shared). A Slice where [i, j) reaches slots not sampled yet, which sampling this path
     // would change.
     Path SliceView(int64_t i, int64_t j) const;
+    // p.concat(q): p's sampled vertices, then q's; p.reverse(): p's in the opposite order.
+    // The vertices are shared, not copied. Their densities and the integrand are those of the
+    // order they were sampled in, so a joined path (a concatenation or a reversal, and slices
+    // of one) answers size(), back(), slice() and project() but not pdf(), the integrand,
+    // MIS weights or appends: those are IntegratorErrors at `where`, the join's position,
+    // until reversed densities exist. Both need every reserved slot sampled.
+    Path Concat(const Path& other, const char* where) const;
+    Path Reverse(const char* where) const;
+    bool Joined() const { return joined_ != nullptr; }
     // Whether every reserved slot holds a vertex.
     bool Complete() const { return vertexCount_ == slotCount_ && slotCount_ > 0; }
 
@@ -216,6 +230,9 @@ public:
     float Pdf() const;
     // The measurement contribution divided by the density (0 for an incomplete path).
     Rgb Contribution() const {
+        if (joined_) [[unlikely]] {
+            ThrowJoined(joined_, "the integrand");
+        }
         if (!Complete() || vertexCount_ < 2) {
             return Rgb(0);
         }
@@ -299,6 +316,8 @@ private:
     // A view's first sharedCount_ slots, another path's (0 for a path that owns all its slots).
     const Uninitialized<Slot>* shared_ = nullptr;
     int sharedCount_ = 0;
+    // Where the path was joined (concat, reverse), for the errors of what it does not have.
+    const char* joined_ = nullptr;
 };
 
 // Inline: integrators slice prefixes (i = 0) of paths they just sampled, which folds most of
@@ -311,6 +330,7 @@ inline Path Path::Sliced(int64_t i, int64_t j, bool share) const {
     p.slotCount_ = end - begin;
     p.vertexCount_ = std::max(0, std::min(end, vertexCount_) - begin);
     p.failed_ = failed_ && end > vertexCount_;
+    p.joined_ = joined_;
     // Slots not sampled yet would change under a view when this path is sampled; a view reads
     // one array (a range across this view's shared and own slots is copied).
     if (share && end <= vertexCount_ && (end <= sharedCount_ || begin >= sharedCount_)) {
@@ -325,6 +345,9 @@ inline Path Path::Sliced(int64_t i, int64_t j, bool share) const {
 // Inline: MIS weights ask for it once per differing slot of every pair of candidates.
 inline float Path::MemoizedPdf(StrategyId strategy, int64_t index) const {
     const int i = static_cast<int>(index);
+    if (joined_) [[unlikely]] {
+        ThrowJoined(joined_, "an MIS weight");
+    }
     if (i < 0 || i >= vertexCount_) {
         return 0;
     }

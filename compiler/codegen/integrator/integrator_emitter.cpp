@@ -86,6 +86,22 @@ std::string CppPrinter::TypeName(const Type& t) const {
     return "void";
 }
 
+namespace {
+
+// Text as a C++ string literal (a file name may hold quotes or backslashes).
+std::string StringLiteral(const std::string& text) {
+    std::string literal = "\"";
+    for (const char c : text) {
+        if (c == '"' || c == '\\') {
+            literal += '\\';
+        }
+        literal += c == '\n' ? ' ' : c;
+    }
+    return literal + "\"";
+}
+
+} // namespace
+
 std::string CppPrinter::Expression(const Expr& e) {
     const auto operand = [&](size_t i) { return Expression(*e.operands[i]); };
     const auto list = [&](size_t from) {
@@ -135,6 +151,10 @@ std::string CppPrinter::Expression(const Expr& e) {
         return operand(0) + ".Slice(" + operand(1) + ", " + operand(2) + ")";
     case ExprKind::PathSliceView:
         return operand(0) + ".SliceView(" + operand(1) + ", " + operand(2) + ")";
+    case ExprKind::PathConcat:
+        return operand(0) + ".Concat(" + operand(1) + ", " + StringLiteral(e.spelling) + ")";
+    case ExprKind::PathReverse:
+        return operand(0) + ".Reverse(" + StringLiteral(e.spelling) + ")";
     case ExprKind::PathPdf:
         return operand(0) + ".Pdf()";
     case ExprKind::PathIntegrand:
@@ -178,15 +198,8 @@ bool Records(const Integrator& integrator) {
 
 // The statement's source position as a C++ string literal, for the runtime's errors.
 std::string Where(const Stmt& s) {
-    std::string literal = "\"";
-    for (const char c : s.location.file) {
-        if (c == '"' || c == '\\') {
-            literal += '\\';
-        }
-        literal += c == '\n' ? ' ' : c;
-    }
-    return literal + ":" + std::to_string(s.location.line) + ":" + std::to_string(s.location.column)
-           + "\"";
+    return StringLiteral(s.location.file + ":" + std::to_string(s.location.line) + ":"
+                         + std::to_string(s.location.column));
 }
 
 } // namespace
