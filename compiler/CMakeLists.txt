@@ -1,5 +1,6 @@
 # Each subfolder is one component library; aether_compiler is all of them together.
 set(AETHER_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+add_subdirectory(language)
 add_subdirectory(frontend)
 add_subdirectory(sema)
 add_subdirectory(symbolic)
@@ -9,6 +10,6 @@ add_subdirectory(codegen/llvm)
 add_subdirectory(codegen/integrator)
 
 add_library(aether_compiler INTERFACE)
-target_link_libraries(aether_compiler INTERFACE aether_frontend aether_sema aether_symbolic aether_lower aether_codegen_cpp aether_codegen_llvm aether_codegen_integrator)
+target_link_libraries(aether_compiler INTERFACE aether_language aether_frontend aether_sema aether_symbolic aether_lower aether_codegen_cpp aether_codegen_llvm aether_codegen_integrator)
 
 add_subdirectory(driver)

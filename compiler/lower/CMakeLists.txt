@@ -6,7 +6,6 @@ aether_add_library(aether_lower
         strategy_calls.cpp
         runtime_strategies.cpp
         path_form.cpp
-        integrator_builtins.cpp
         integrator_ir.cpp
         integrator_ir_printer.cpp
         integrator_mutator.cpp
@@ -18,7 +17,7 @@ aether_add_library(aether_lower
         pair_candidates.cpp
         pipeline.cpp
         strategy_derivation.cpp
-    DEPENDS aether_sema aether_symbolic)
+    DEPENDS aether_language aether_sema aether_symbolic)
 
 aether_add_unit_tests(aether_lower_tests
     SOURCES

@@ -12,7 +12,7 @@ ir::ExprPtr Lowering::Convert(ir::ExprPtr value, const Type& wanted) {
     if (value->type.Is(TypeKind::Int) && (wanted.Is(TypeKind::Float) || wanted.Is(TypeKind::Rgb))) {
         ir::ExprPtr converted =
             ir::MakeExpr(ir::ExprKind::Builtin, Type::Of(TypeKind::Float), {value});
-        std::const_pointer_cast<ir::Expr>(converted)->builtin = BuiltinId::ToFloat;
+        std::const_pointer_cast<ir::Expr>(converted)->builtin = language::BuiltinId::Float;
         return converted;
     }
     return value;
@@ -131,10 +131,10 @@ ir::ExprPtr Lowering::Name(const NameExpr& e) {
         }
     }
     if (r && r->kind == sema::Resolution::Kind::Builtin) {
-        if (const std::optional<BuiltinId> b = FindIntegratorBuiltin(e.name, 0)) {
+        if (r->builtin->kind == language::BuiltinKind::Constant && !r->builtin->cpp.empty()) {
             auto x = std::make_shared<ir::Expr>(
                 *ir::MakeExpr(ir::ExprKind::Builtin, Type::Of(TypeKind::Float)));
-            x->builtin = *b;
+            x->builtin = r->builtin->id;
             return x;
         }
     }
@@ -187,7 +187,7 @@ ir::ExprPtr Lowering::Call(const CallExpr& e) {
             ordered = *args;
         }
     } else if (r->kind == sema::Resolution::Kind::Builtin) {
-        return Builtin(callee->name, e);
+        return Builtin(*r->builtin, e);
     }
     if (!function) {
         throw Unsupported{callee->range,
@@ -208,7 +208,8 @@ ir::ExprPtr Lowering::Call(const CallExpr& e) {
     return x;
 }
 
-ir::ExprPtr Lowering::Builtin(const std::string& name, const CallExpr& e) {
+ir::ExprPtr Lowering::Builtin(const language::Builtin& builtin, const CallExpr& e) {
+    const std::string name(builtin.name);
     using K = ir::ExprKind;
     if (name == "Path" && e.arguments.empty()) {
         return ir::MakeExpr(K::NewPath, Type::Of(TypeKind::Path));
@@ -219,8 +220,7 @@ ir::ExprPtr Lowering::Builtin(const std::string& name, const CallExpr& e) {
     if (name == "project" && e.arguments.size() == 1) {
         return ir::MakeExpr(K::PathProject, Type::Of(TypeKind::Vec2), Arguments(e));
     }
-    const auto b = FindIntegratorBuiltin(name, static_cast<int>(e.arguments.size()));
-    if (!b) {
+    if (builtin.cpp.empty() || builtin.kind == language::BuiltinKind::Constant) {
         throw Unsupported{e.callee->range, "'" + name + "'" + kNotYet};
     }
     const Type result = TypeOf(e);
@@ -229,14 +229,14 @@ ir::ExprPtr Lowering::Builtin(const std::string& name, const CallExpr& e) {
         if (a.name) {
             throw Unsupported{a.name->range, "named arguments of '" + name + "'" + kNotYet};
         }
-        // Arguments of float results and of rgb(...) are floats; min and max of mixed
-        // arguments compare floats.
-        const bool floats = BuiltinInfo(*b).result != BuiltinResult::Int
+        // Arguments of float results and of rgb(...) are floats (min and max of mixed
+        // arguments compare floats); a conversion converts by itself.
+        const bool floats = builtin.signature != language::BuiltinSignature::Conversion
                             && (result.Is(TypeKind::Float) || result.Is(TypeKind::Rgb));
         args.push_back(floats ? LowerAs(*a.value, Type::Of(TypeKind::Float)) : Lower(*a.value));
     }
     auto x = std::make_shared<ir::Expr>(*ir::MakeExpr(K::Builtin, result, std::move(args)));
-    x->builtin = *b;
+    x->builtin = builtin.id;
     return x;
 }
 

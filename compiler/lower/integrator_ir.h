@@ -8,7 +8,7 @@
 // (lower/integrator_mutator.h), so a dump after it shows exactly what it did.
 #pragma once
 
-#include "lower/integrator_builtins.h"
+#include "language/builtins.h"
 #include "lower/path_form.h"
 #include "lower/runtime_strategies.h"
 
@@ -99,7 +99,8 @@ struct Expr {
     const Variable* variable = nullptr; // Local
     UnaryOp unaryOp = UnaryOp::Negate;  // Unary
     BinaryOp binaryOp = BinaryOp::Add;  // Binary
-    BuiltinId builtin = BuiltinId::Pi;  // Builtin
+    // Builtin: an entry of language/builtins.def whose C++ column integrators print.
+    language::BuiltinId builtin = language::BuiltinId::Pi;
 };
 
 // combine's candidates whose forms the compiler knows (pair-candidates): candidate i has

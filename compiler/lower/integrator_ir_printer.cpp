@@ -28,8 +28,9 @@ public:
             return "(" + Expression(*e.operands[0]) + " " + Spelling(e.binaryOp) + " "
                    + Expression(*e.operands[1]) + ")";
         case ExprKind::Builtin: {
-            const IntegratorBuiltin& b = BuiltinInfo(e.builtin);
-            return b.arity == 0 ? std::string(b.name) : std::string(b.name) + Operands(e);
+            const language::Builtin& b = language::BuiltinInfo(e.builtin);
+            return b.kind == language::BuiltinKind::Constant ? std::string(b.name)
+                                                             : std::string(b.name) + Operands(e);
         }
         case ExprKind::Call:
             return integrator_.functions[static_cast<size_t>(e.integer)].name + Operands(e);

@@ -63,10 +63,10 @@ const ir::Variable* Lowering::Declare(const Identifier& name, bool isMutable) {
     auto v = std::make_unique<ir::Variable>();
     v->name = name.name;
     v->type = TypeOf(semantics_.TypeOfLocal(name.range), name.range);
-    v->id = static_cast<int>(function_->variables.size());
+    v->id = static_cast<int>(Current().variables.size());
     v->isMutable = isMutable;
     const ir::Variable* raw = v.get();
-    function_->variables.push_back(std::move(v));
+    Current().variables.push_back(std::move(v));
     locals_[sema::Semantics::Key(name.range)] = raw;
     return raw;
 }
@@ -116,9 +116,9 @@ void Lowering::Statement(const Stmt& s, ir::Body& out) {
             auto tuple = std::make_unique<ir::Variable>();
             tuple->name = "tuple";
             tuple->type = value->type;
-            tuple->id = static_cast<int>(function_->variables.size());
+            tuple->id = static_cast<int>(Current().variables.size());
             const ir::Variable* v = tuple.get();
-            function_->variables.push_back(std::move(tuple));
+            Current().variables.push_back(std::move(tuple));
             out.push_back(Make(SK::Declare, s.range, {value}, v));
             auto local = std::make_shared<ir::Expr>(*ir::MakeExpr(ir::ExprKind::Local, v->type));
             local->variable = v;
@@ -168,7 +168,7 @@ void Lowering::Statement(const Stmt& s, ir::Body& out) {
     case StmtKind::Return: {
         const auto& r = *s.As<ReturnStmt>();
         out.push_back(Make(SK::Return, s.range,
-                           r.value ? std::vector{LowerAs(*r.value, function_->result)}
+                           r.value ? std::vector{LowerAs(*r.value, Current().result)}
                                    : std::vector<ir::ExprPtr>{}));
         return;
     }
@@ -312,17 +312,18 @@ size_t Lowering::FunctionIndex(const FunctionItem& f, const sema::LoadedModule& 
 }
 
 void Lowering::LowerFunction(const FunctionItem& f, size_t index) {
-    ir::Function& fn = out_.functions[index];
-    function_ = &fn;
+    current_ = index;
     const auto result = semantics_.resultTypes.find(&f.signature);
-    fn.result = TypeOf(result == semantics_.resultTypes.end() ? nullptr : result->second, f.range);
+    const Type type =
+        TypeOf(result == semantics_.resultTypes.end() ? nullptr : result->second, f.range);
+    Current().result = type;
     for (const Parameter& p : f.signature.parameters) {
-        fn.parameters.push_back(Declare(p.name, false));
+        const ir::Variable* v = Declare(p.name, false);
+        Current().parameters.push_back(v);
     }
     ir::Body body;
     Block(*f.body, body);
-    out_.functions[index].body = std::move(body);
-    function_ = nullptr;
+    Current().body = std::move(body);
 }
 
 ir::Integrator Lowering::Run() {

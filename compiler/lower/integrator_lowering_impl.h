@@ -3,9 +3,9 @@
 // Internal to lower/.
 #pragma once
 
+#include "language/builtins.h"
 #include "lower/integrator_analysis.h"
 #include "lower/integrator_lowering.h"
-#include "sema/builtins.h"
 
 #include <algorithm>
 #include <map>
@@ -51,7 +51,7 @@ private:
     ir::ExprPtr Name(const NameExpr& e);
     ir::ExprPtr Call(const CallExpr& e);
     ir::ExprPtr Method(const MemberExpr& m, const CallExpr& e);
-    ir::ExprPtr Builtin(const std::string& name, const CallExpr& e);
+    ir::ExprPtr Builtin(const language::Builtin& builtin, const CallExpr& e);
     std::vector<ir::ExprPtr> Arguments(const CallExpr& e, size_t first = 0);
 
     // ---- statements
@@ -69,7 +69,10 @@ private:
     const sema::LoadedModule& module_;
     const IntegratorItem& integrator_;
     ir::Integrator out_;
-    ir::Function* function_ = nullptr;                // the one being lowered
+    // The function being lowered, by index: lowering a call can add functions, which moves
+    // the others.
+    size_t current_ = 0;
+    ir::Function& Current() { return out_.functions[current_]; }
     std::map<uint64_t, const ir::Variable*> locals_;  // by declaration
     std::map<uint64_t, size_t> parameters_;           // integrator parameters
     std::map<const FunctionItem*, size_t> functions_; // lowered or being lowered

@@ -126,7 +126,7 @@ private:
             reads.insert(e.operands[0]->variable);
             return true;
         case ExprKind::Builtin:
-            return (e.builtin == BuiltinId::Min || e.builtin == BuiltinId::Max)
+            return (e.builtin == language::BuiltinId::Min || e.builtin == language::BuiltinId::Max)
                    && std::all_of(e.operands.begin(), e.operands.end(),
                                   [&](const ExprPtr& o) { return PureIndex(*o, reads); });
         default:

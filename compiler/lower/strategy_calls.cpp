@@ -1,5 +1,6 @@
 // Strategy lowering: calls (methods, inlined functions and strategies, built-ins) and
 // discrete choices, which split a strategy into branches.
+#include "language/builtins.h"
 #include "lower/strategy_lowering_impl.h"
 
 namespace aether::lower::strategy_lowering {
@@ -185,6 +186,46 @@ Expr Lowering::Inline(const CallExpr& e, const Item& item, const std::vector<Exp
     return value;
 }
 
+namespace {
+
+// The symbolic column of language/builtins.def: the builder of symbolic/ops.h a call becomes,
+// by the number of its arguments; none for the forms CallBuiltin handles itself (Special) and
+// for what strategies do not lower (None).
+struct SymbolicBuilder {
+    int arity = 0;
+    Expr (*unary)(Expr) = nullptr;
+    Expr (*binary)(Expr, Expr) = nullptr;
+    Expr (*ternary)(Expr, Expr, Expr) = nullptr;
+};
+
+#define Unary(f)                                                                                   \
+    SymbolicBuilder {                                                                              \
+        1, static_cast<Expr (*)(Expr)>(symbolic::f), nullptr, nullptr                              \
+    }
+#define Binary(f)                                                                                  \
+    SymbolicBuilder {                                                                              \
+        2, nullptr, static_cast<Expr (*)(Expr, Expr)>(symbolic::f), nullptr                        \
+    }
+#define Ternary(f)                                                                                 \
+    SymbolicBuilder {                                                                              \
+        3, nullptr, nullptr, static_cast<Expr (*)(Expr, Expr, Expr)>(symbolic::f)                  \
+    }
+#define Special                                                                                    \
+    SymbolicBuilder {}
+#define None                                                                                       \
+    SymbolicBuilder {}
+const SymbolicBuilder kSymbolic[] = {
+#define AETHER_BUILTIN(id, name, kind, context, signature, symbolic, cpp) symbolic,
+#include "language/builtins.def"
+};
+#undef Unary
+#undef Binary
+#undef Ternary
+#undef Special
+#undef None
+
+} // namespace
+
 Expr Lowering::CallBuiltin(const CallExpr& e, const std::string& name, const std::vector<Expr>& a) {
     namespace s = symbolic;
     auto need = [&](size_t n) {
@@ -192,53 +233,25 @@ Expr Lowering::CallBuiltin(const CallExpr& e, const std::string& name, const std
             Fail(e.range, "'" + name + "' takes " + std::to_string(n) + " arguments");
         }
     };
-    using Unary = Expr (*)(Expr);
-    static const std::map<std::string, Unary> kUnary = {{"sqrt", s::Sqrt},
-                                                        {"exp", s::Exp},
-                                                        {"log", s::Log},
-                                                        {"sin", s::Sin},
-                                                        {"cos", s::Cos},
-                                                        {"tan", s::Tan},
-                                                        {"asin", s::Asin},
-                                                        {"acos", s::Acos},
-                                                        {"atan", s::Atan},
-                                                        {"abs", s::Abs},
-                                                        {"sign", s::Sign},
-                                                        {"length", s::Length},
-                                                        {"normalize", s::Normalize},
-                                                        {"transpose", s::Transpose}};
-    if (auto it = kUnary.find(name); it != kUnary.end()) {
-        need(1);
-        return it->second(a[0]);
+    const language::Builtin* builtin = language::FindBuiltin(name);
+    if (!builtin) {
+        Fail(e.range, "'" + name + "' is not lowered to the symbolic engine");
     }
-    using Binary = Expr (*)(Expr, Expr);
-    static const std::map<std::string, Binary> kBinary = {{"atan2", s::Atan2},
-                                                          {"min", s::Min},
-                                                          {"max", s::Max},
-                                                          {"dot", s::Dot},
-                                                          {"cross", s::Cross}};
-    if (auto it = kBinary.find(name); it != kBinary.end()) {
-        need(2);
-        return it->second(a[0], a[1]);
+    const SymbolicBuilder& build = kSymbolic[static_cast<size_t>(builtin->id)];
+    if (build.arity > 0) {
+        need(static_cast<size_t>(build.arity));
+        return build.arity == 1   ? build.unary(a[0])
+               : build.arity == 2 ? build.binary(a[0], a[1])
+                                  : build.ternary(a[0], a[1], a[2]);
     }
-    if (name == "pow") {
-        need(2);
-        return s::Pow(a[0], a[1]);
-    }
-    if (name == "clamp") {
-        need(3);
-        return s::Clamp(a[0], a[1], a[2]);
-    }
-    if (name == "select") {
-        need(3);
-        return s::Select(a[0], a[1], a[2]);
-    }
-    if (name == "float") {
+    using Id = language::BuiltinId;
+    const Id id = builtin->id;
+    if (id == Id::Float) {
         need(1);
         return a[0];
     }
-    if (name == "vec2" || name == "vec3" || name == "vec4") {
-        const int width = name[3] - '0';
+    if (id == Id::Vec2 || id == Id::Vec3 || id == Id::Vec4) {
+        const int width = id == Id::Vec2 ? 2 : id == Id::Vec3 ? 3 : 4;
         std::vector<Expr> components;
         for (Expr x : a) {
             if (x->shape().IsVector()) {
@@ -257,7 +270,7 @@ Expr Lowering::CallBuiltin(const CallExpr& e, const std::string& name, const std
         }
         return s::MakeVector(std::move(components));
     }
-    if (name == "mat3") {
+    if (id == Id::Mat3) {
         need(3);
         return s::MakeMatrix({a[0], a[1], a[2]});
     }

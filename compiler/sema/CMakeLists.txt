@@ -2,7 +2,6 @@ aether_add_library(aether_sema
     SOURCES
         body_checker.cpp
         builtin_calls.cpp
-        builtins.cpp
         check.cpp
         check_calls.cpp
         check_expressions.cpp
@@ -13,7 +12,7 @@ aether_add_library(aether_sema
         name_lookup.cpp
         symbol_index.cpp
         type.cpp
-    DEPENDS aether_frontend)
+    DEPENDS aether_frontend aether_language)
 
 aether_add_unit_tests(aether_sema_tests
     SOURCES

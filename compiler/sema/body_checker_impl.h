@@ -4,9 +4,9 @@
 #pragma once
 
 #include "frontend/ast_visitor.h"
+#include "language/builtins.h"
 #include "sema/body_checker.h"
 #include "sema/builtin_calls.h"
-#include "sema/builtins.h"
 
 #include <map>
 #include <optional>
@@ -82,6 +82,12 @@ using frontend::UnaryExpr;
 using frontend::UnaryOp;
 using frontend::VarStmt;
 using frontend::WhileStmt;
+using language::AllBuiltins;
+using language::Builtin;
+using language::BuiltinContext;
+using language::BuiltinKind;
+using language::FindBuiltin;
+using language::IsHeuristic;
 
 // What kind of body code is in: it decides which built-ins and statements are allowed.
 enum class Body { Constant, Function, Strategy, Mutation, Integrator };

@@ -1,6 +1,6 @@
 #include "sema/builtin_calls.h"
 
-#include "sema/builtins.h"
+#include "language/builtins.h"
 
 #include <algorithm>
 #include <array>
@@ -36,9 +36,6 @@ const Type* Componentwise(const Type* t, TypeTable& types) {
     return t->Is(TypeKind::Int) ? types.Float() : t;
 }
 
-constexpr std::array kUnaryMath = {"sqrt", "exp",  "log",  "sin", "cos",
-                                   "tan",  "asin", "acos", "atan"};
-
 } // namespace
 
 CallTyping TypeBuiltinCall(std::string_view name, const std::vector<std::string>& generic,
@@ -65,8 +62,16 @@ CallTyping TypeBuiltinCall(std::string_view name, const std::vector<std::string>
         return {result, ""};
     };
 
-    if (std::find(kUnaryMath.begin(), kUnaryMath.end(), name) != kUnaryMath.end() || name == "abs"
-        || name == "sign") {
+    const language::Builtin* builtin = language::FindBuiltin(name);
+    if (!builtin) {
+        return {nullptr, "'" + std::string(name) + "' cannot be called"};
+    }
+    using S = language::BuiltinSignature;
+    const S signature = builtin->signature;
+    const language::BuiltinId id = builtin->id;
+    using Id = language::BuiltinId;
+
+    if (signature == S::UnaryMath || signature == S::KeepsType) {
         if (auto e = arity(1)) {
             return *e;
         }
@@ -76,10 +81,10 @@ CallTyping TypeBuiltinCall(std::string_view name, const std::vector<std::string>
         if (!IsComponentwise(args[0])) {
             return NoOverload(name, args, "a float, int, vector or rgb");
         }
-        const bool keepsInt = name == "abs" || name == "sign";
+        const bool keepsInt = signature == S::KeepsType;
         return {keepsInt ? args[0] : Componentwise(args[0], types), ""};
     }
-    if (name == "pow" || name == "atan2" || name == "min" || name == "max") {
+    if (signature == S::BinaryMath || signature == S::MinMax) {
         if (auto e = arity(2)) {
             return *e;
         }
@@ -87,17 +92,17 @@ CallTyping TypeBuiltinCall(std::string_view name, const std::vector<std::string>
             return {types.Unknown(), ""};
         }
         if (args[0]->IsNumeric() && args[1]->IsNumeric()) {
-            const bool ints = args[0]->Is(TypeKind::Int) && args[1]->Is(TypeKind::Int)
-                              && (name == "min" || name == "max");
+            const bool ints =
+                args[0]->Is(TypeKind::Int) && args[1]->Is(TypeKind::Int) && signature == S::MinMax;
             return {ints ? types.Int() : types.Float(), ""};
         }
-        if (name != "atan2" && IsComponentwise(args[0])
+        if (id != Id::Atan2 && IsComponentwise(args[0])
             && (args[1] == args[0] || args[1]->IsNumeric())) {
             return {args[0], ""};
         }
         return NoOverload(name, args, "two numbers, or a vector or rgb and a number");
     }
-    if (name == "clamp") {
+    if (signature == S::Clamp) {
         if (auto e = arity(3)) {
             return *e;
         }
@@ -111,7 +116,7 @@ CallTyping TypeBuiltinCall(std::string_view name, const std::vector<std::string>
         }
         return NoOverload(name, args, "(value, low, high) with numeric bounds");
     }
-    if (name == "select") {
+    if (signature == S::Select) {
         if (auto e = arity(3)) {
             return *e;
         }
@@ -123,45 +128,45 @@ CallTyping TypeBuiltinCall(std::string_view name, const std::vector<std::string>
         }
         return NoOverload(name, args, "(bool, T, T) with both values of one type");
     }
-    if (name == "dot" || name == "cross") {
+    if (signature == S::DotOrCross) {
         if (auto e = arity(2)) {
             return *e;
         }
-        const int width = name == "cross" ? 3 : 0;
+        const int width = id == Id::Cross ? 3 : 0;
         const bool ok = opaque
                         || (args[0]->Is(TypeKind::Vector) && args[0] == args[1]
                             && (width == 0 || args[0]->width == width));
         if (!ok) {
             return NoOverload(name, args, width ? "(vec3, vec3)" : "two vectors of one size");
         }
-        return {name == "dot" ? types.Float() : types.Vector(3), ""};
+        return {id == Id::Dot ? types.Float() : types.Vector(3), ""};
     }
-    if (name == "length" || name == "normalize") {
+    if (signature == S::LengthOrNormalize) {
         if (auto e = arity(1)) {
             return *e;
         }
         if (!opaque && !args[0]->Is(TypeKind::Vector)) {
             return NoOverload(name, args, "a vector");
         }
-        return {name == "length" ? types.Float() : (opaque ? types.Unknown() : args[0]), ""};
+        return {id == Id::Length ? types.Float() : (opaque ? types.Unknown() : args[0]), ""};
     }
-    if (name == "transpose") {
+    if (signature == S::Transpose) {
         return oneOf(TypeKind::Mat3, "a mat3", types.Mat3());
     }
-    if (name == "luminance") {
+    if (signature == S::Luminance) {
         return oneOf(TypeKind::Rgb, "an rgb", types.Float());
     }
-    if (name == "uniform" || name == "uniform2" || name == "uniform3") {
+    if (signature == S::Uniform) {
         if (auto e = arity(0)) {
             return *e;
         }
-        return {name == "uniform" ? types.Float() : types.Vector(name == "uniform2" ? 2 : 3), ""};
+        return {id == Id::Uniform ? types.Float() : types.Vector(id == Id::Uniform2 ? 2 : 3), ""};
     }
     // A strategy's require(condition): no sample where the condition fails.
-    if (name == "require") {
+    if (signature == S::Require) {
         return oneOf(TypeKind::Bool, "a bool", types.Void());
     }
-    if (name == "choose") {
+    if (signature == S::Choose) {
         if (n != 1 && n != 2) {
             return {nullptr, "'choose' takes the items and, optionally, their weights"};
         }
@@ -186,16 +191,16 @@ CallTyping TypeBuiltinCall(std::string_view name, const std::vector<std::string>
         }
         return {args[0]->element, ""};
     }
-    if (name == "integrand" || name == "project") {
+    if (signature == S::PathMeasure) {
         if (auto e = arity(1)) {
             return *e;
         }
         if (!opaque && args[0] != types.Runtime(RuntimeKind::Path)) {
             return NoOverload(name, args, "a Path");
         }
-        return {name == "integrand" ? types.Rgb() : types.Vector(2), ""};
+        return {id == Id::Integrand ? types.Rgb() : types.Vector(2), ""};
     }
-    if (name == "conditional_pdf") {
+    if (signature == S::ConditionalPdf) {
         if (auto e = arity(3)) {
             return *e;
         }
@@ -209,8 +214,8 @@ CallTyping TypeBuiltinCall(std::string_view name, const std::vector<std::string>
         }
         return {types.Float(), ""};
     }
-    if (name == "combine") {
-        if (generic.size() != 1 || !IsHeuristic(generic[0])) {
+    if (signature == S::Combine) {
+        if (generic.size() != 1 || !language::IsHeuristic(generic[0])) {
             return {nullptr, "'combine' needs one MIS heuristic, e.g. combine<power>(a, b)"};
         }
         const Type* path = types.Runtime(RuntimeKind::Path);
@@ -225,8 +230,8 @@ CallTyping TypeBuiltinCall(std::string_view name, const std::vector<std::string>
         return {types.Array(types.Runtime(RuntimeKind::Candidate), std::nullopt), ""};
     }
     // Constructors of the built-in types.
-    if (name == "vec2" || name == "vec3" || name == "vec4") {
-        const int width = name[3] - '0';
+    if (signature == S::VectorConstructor) {
+        const int width = id == Id::Vec2 ? 2 : id == Id::Vec3 ? 3 : 4;
         int components = 0;
         for (const Type* a : args) {
             components += a->Is(TypeKind::Vector) ? a->width : 1;
@@ -241,7 +246,7 @@ CallTyping TypeBuiltinCall(std::string_view name, const std::vector<std::string>
         }
         return {types.Vector(width), ""};
     }
-    if (name == "rgb") {
+    if (signature == S::RgbConstructor) {
         const bool ok =
             opaque
             || ((n == 1 || n == 3) && std::all_of(args.begin(), args.end(), [](const Type* t) {
@@ -252,7 +257,7 @@ CallTyping TypeBuiltinCall(std::string_view name, const std::vector<std::string>
         }
         return {types.Rgb(), ""};
     }
-    if (name == "mat3") {
+    if (signature == S::MatrixConstructor) {
         const Type* v3 = types.Vector(3);
         const bool ok =
             opaque || (n == 3 && std::all_of(args.begin(), args.end(), [&](const Type* t) {
@@ -263,13 +268,13 @@ CallTyping TypeBuiltinCall(std::string_view name, const std::vector<std::string>
         }
         return {types.Mat3(), ""};
     }
-    if (name == "Path") {
+    if (signature == S::PathConstructor) {
         if (auto e = arity(0)) {
             return *e;
         }
         return {types.Runtime(RuntimeKind::Path), ""};
     }
-    if (name == "Frame") {
+    if (signature == S::FrameConstructor) {
         if (auto e = arity(1)) {
             return *e;
         }
@@ -278,14 +283,14 @@ CallTyping TypeBuiltinCall(std::string_view name, const std::vector<std::string>
         }
         return {types.Runtime(RuntimeKind::Frame), ""};
     }
-    if (name == "float" || name == "int") {
+    if (signature == S::Conversion) {
         if (auto e = arity(1)) {
             return *e;
         }
         if (!opaque && !args[0]->IsNumeric()) {
             return NoOverload(name, args, "a number");
         }
-        return {name == "float" ? types.Float() : types.Int(), ""};
+        return {id == Id::Float ? types.Float() : types.Int(), ""};
     }
     return {nullptr, "'" + std::string(name) + "' cannot be called"};
 }

@@ -13,19 +13,21 @@
 #include <unordered_map>
 #include <vector>
 
-namespace aether::sema {
-
+namespace aether::language {
 struct Builtin;
+}
+
+namespace aether::sema {
 
 // What a name resolves to. A local is identified by its declaration's range (a parameter, a
 // binding, a loop variable or an integrator function's name), which is unique in a program.
 struct Resolution {
     enum class Kind : uint8_t { Local, Item, Builtin, Module };
     Kind kind = Kind::Local;
-    frontend::SourceRange declaration;    // Local
-    const frontend::Item* item = nullptr; // Item
-    const LoadedModule* module = nullptr; // Item: its defining module
-    const Builtin* builtin = nullptr;     // Builtin
+    frontend::SourceRange declaration;          // Local
+    const frontend::Item* item = nullptr;       // Item
+    const LoadedModule* module = nullptr;       // Item: its defining module
+    const language::Builtin* builtin = nullptr; // Builtin
 };
 
 struct Semantics {

@@ -161,9 +161,10 @@ function grammarNames(rule) {
 }
 
 function checkLists(grammar) {
-    const builtins = fs.readFileSync(path.join(ROOT, "compiler", "sema", "builtins.cpp"), "utf8");
+    const table = fs.readFileSync(path.join(ROOT, "compiler", "language", "builtins.def"), "utf8");
+    const builtins = fs.readFileSync(path.join(ROOT, "compiler", "language", "builtins.cpp"), "utf8");
     const byKind = { Type: [], Function: [], Constant: [], Global: [] };
-    for (const m of builtins.matchAll(/Builtin\{"(\w+)", K::(\w+)/g)) {
+    for (const m of table.matchAll(/^AETHER_BUILTIN\(\w+, "(\w+)", (\w+),/gm)) {
         byKind[m[2]].push(m[1]);
     }
     const heuristicBody = builtins.match(/bool IsHeuristic[^}]*\}/)[0];

@@ -129,11 +129,12 @@ std::string CppPrinter::Expression(const Expr& e) {
     case ExprKind::Select:
         return "(" + operand(0) + " ? " + operand(1) + " : " + operand(2) + ")";
     case ExprKind::Builtin: {
-        const lower::IntegratorBuiltin& b = lower::BuiltinInfo(e.builtin);
-        if (b.arity == 0) {
+        const language::Builtin& b = language::BuiltinInfo(e.builtin);
+        if (b.kind == language::BuiltinKind::Constant) {
             return std::string(b.cpp);
         }
-        if (e.builtin == lower::BuiltinId::Rgb3) {
+        // rgb(r, g, b) constructs from three floats; everything else is a call.
+        if (e.builtin == language::BuiltinId::Rgb && e.operands.size() == 3) {
             return std::string(b.cpp) + "{" + list(0) + "}";
         }
         return std::string(b.cpp) + "(" + list(0) + ")";
