@@ -3,7 +3,7 @@
 // keywords are keywords, comments comments, literals literals, names nothing of the sort,
 // `invalid.*` exactly where the compiler's lexer reports malformed spelling, and no begin/end
 // rule left open at the end of a file unless the lexer finds an unterminated block comment.
-// Then the keywords of token_kinds.def and the built-ins of compiler/sema/builtins.cpp are
+// Then the keywords of token_kinds.def and the built-ins of compiler/language/builtins.def are
 // checked one by one, both ways: the grammar knows each of them and invents none.
 "use strict";
 
@@ -194,7 +194,7 @@ function checkLists(grammar) {
             }
         }
     }
-    const sema = "compiler/sema/builtins.cpp";
+    const sema = "compiler/language/builtins.def";
     byKind.Type.forEach((n) => expect(sema, `x: ${n}`, n, "support.type"));
     byKind.Type.forEach((n) => expect(sema, `${n}(x)`, n, "support.type"));
     byKind.Function.forEach((n) => expect(sema, `${n}(x)`, n, "support.function"));
