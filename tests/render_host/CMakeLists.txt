@@ -28,3 +28,14 @@ add_test(NAME render_host.aethc_interrupted
             $<TARGET_FILE:aethc> render ${PROJECT_SOURCE_DIR}/examples/integrators/path.aeth
             --scene ${PROJECT_SOURCE_DIR}/examples/scenes/cornell-box/scene.xml)
 set_tests_properties(render_host.aethc_interrupted PROPERTIES ENVIRONMENT "${aether_render_host_env}")
+
+# An integrator loop that never ends (for most pixels, once max_depth says so) stops on SIGINT
+# all the same, within a second: the pixels before it are rendered, none after.
+add_test(NAME render_host.aethc_interrupted_endless_loop
+    COMMAND ${AETHER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.py
+            ${CMAKE_CURRENT_BINARY_DIR}/aethc-endless --ready-after 1.5 --warm-up
+            --long "--resolution 64x64 --spp 4 --max-depth 1000" --
+            $<TARGET_FILE:aethc> render ${CMAKE_CURRENT_SOURCE_DIR}/integrators/endless.aeth
+            --scene ${PROJECT_SOURCE_DIR}/examples/scenes/cornell-box/scene.xml)
+set_tests_properties(render_host.aethc_interrupted_endless_loop PROPERTIES
+    ENVIRONMENT "${aether_render_host_env}")
