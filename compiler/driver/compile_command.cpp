@@ -127,7 +127,8 @@ ExitCode RunCompile(const CompileOptions& opts, std::ostream& out, std::ostream&
             if (!strategy) {
                 continue;
             }
-            if (auto k = lower::DeriveKernel(*strategy, module, ctx, map, diags, tolerance)) {
+            if (auto k =
+                    lower::DeriveKernel(*strategy, module, semantics, ctx, map, diags, tolerance)) {
                 kernels.strategies.push_back(std::move(*k));
             }
         }

@@ -68,7 +68,7 @@ ExitCode RunExplain(const ExplainOptions& opts, std::ostream& out, std::ostream&
     };
     const sema::LoadOptions load{ModuleSearchPath(opts.includeDirs), {}, true, {}};
     const sema::Program program = sema::LoadProgram({opts.file}, load, sources, diags);
-    sema::CheckProgram(program, diags);
+    const sema::Semantics semantics = sema::CheckProgram(program, diags);
     if (diags.ErrorCount() > 0 || program.rootCount == 0) {
         return finish(ExitCode::UserError);
     }
@@ -103,7 +103,7 @@ ExitCode RunExplain(const ExplainOptions& opts, std::ostream& out, std::ostream&
         symbolic::TracePhase("sample");
     }
     const std::optional<lower::DerivedStrategy> derived =
-        lower::DeriveStrategy(*strategy, module, ctx, map, diags);
+        lower::DeriveStrategy(*strategy, module, semantics, ctx, map, diags);
     tracing.reset();
     if (!derived) {
         return finish(ExitCode::UserError);

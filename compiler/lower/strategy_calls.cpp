@@ -6,6 +6,20 @@
 namespace aether::lower::strategy_lowering {
 
 Expr Lowering::VisitCall(const CallExpr& e) {
+    // A function or strategy, by name or as alias.item: inlined, with the arguments in its
+    // parameters' order (named ones placed, defaults filled in by sema).
+    if (const sema::Resolution* item = semantics_.CalleeOf(e)) {
+        std::vector<Expr> args;
+        if (const std::vector<const frontend::Expr*>* ordered = semantics_.ArgumentsOf(e)) {
+            for (const frontend::Expr* a : *ordered) {
+                if (!a) {
+                    Fail(e.range, "a call without every argument");
+                }
+                args.push_back(Visit(*a));
+            }
+        }
+        return Inline(e, *item->item, args);
+    }
     if (const auto* member = e.callee->As<MemberExpr>()) {
         return Tag(CallMethod(e, *member), e.range);
     }
@@ -13,8 +27,11 @@ Expr Lowering::VisitCall(const CallExpr& e) {
     if (!callee) {
         Fail(e.callee->range, "only calls of functions and strategies by name are lowered");
     }
-    if (callee->name == "uniform" || callee->name == "uniform2" || callee->name == "uniform3") {
-        const int n = callee->name == "uniform" ? 1 : callee->name[7] - '0';
+    using Id = language::BuiltinId;
+    const sema::Resolution* r = semantics_.ResolutionOf(*callee);
+    const Id id = r && r->kind == sema::Resolution::Kind::Builtin ? r->builtin->id : Id::Bool;
+    if (id == Id::Uniform || id == Id::Uniform2 || id == Id::Uniform3) {
+        const int n = id == Id::Uniform ? 1 : id == Id::Uniform2 ? 2 : 3;
         if (n == 1) {
             return Tag(Uniform(), e.range);
         }
@@ -24,13 +41,10 @@ Expr Lowering::VisitCall(const CallExpr& e) {
         }
         return Tag(symbolic::MakeVector(std::move(components)), e.range);
     }
-    if (callee->name == "choose") {
+    if (id == Id::Choose) {
         return Choose(e);
     }
     const std::vector<Expr> args = Arguments(e);
-    if (const Item* item = FindItem(callee->name)) {
-        return Inline(e, *item, args);
-    }
     return Tag(CallBuiltin(e, callee->name, args), e.range);
 }
 

@@ -50,12 +50,11 @@ void CannotDerive(const frontend::StrategyItem& strategy, const symbolic::Deriva
 
 } // namespace
 
-std::optional<DerivedStrategy> DeriveStrategy(const frontend::StrategyItem& strategy,
-                                              const sema::LoadedModule& module,
-                                              symbolic::Context& ctx, lower::SourceMap& map,
-                                              frontend::DiagnosticEngine& diags,
-                                              const symbolic::GuardTolerance& tolerance) {
-    auto lowered = lower::LowerStrategy(strategy, module, ctx, map);
+std::optional<DerivedStrategy>
+DeriveStrategy(const frontend::StrategyItem& strategy, const sema::LoadedModule& module,
+               const sema::Semantics& semantics, symbolic::Context& ctx, lower::SourceMap& map,
+               frontend::DiagnosticEngine& diags, const symbolic::GuardTolerance& tolerance) {
+    auto lowered = lower::LowerStrategy(strategy, module, semantics, ctx, map);
     if (const auto* failure = std::get_if<lower::LoweringError>(&lowered)) {
         diags.Report(frontend::DiagnosticKind::NotLowerable, failure->range, failure->message);
         return std::nullopt;
@@ -76,8 +75,8 @@ std::optional<DerivedStrategy> DeriveStrategy(const frontend::StrategyItem& stra
                          "cannot return");
             return std::nullopt;
         }
-        auto inverse =
-            lower::LowerInverse(strategy, module, result.point, s.uniformCount, ctx, map);
+        auto inverse = lower::LowerInverse(strategy, module, semantics, result.point,
+                                           s.uniformCount, ctx, map);
         if (const auto* failure = std::get_if<lower::LoweringError>(&inverse)) {
             diags.Report(frontend::DiagnosticKind::NotLowerable, failure->range, failure->message);
             return std::nullopt;
@@ -152,11 +151,12 @@ std::string Declaration(const frontend::StrategyItem& s, const frontend::SourceF
 } // namespace
 
 std::optional<StrategyKernel> DeriveKernel(const frontend::StrategyItem& strategy,
-                                           const sema::LoadedModule& module, symbolic::Context& ctx,
+                                           const sema::LoadedModule& module,
+                                           const sema::Semantics& semantics, symbolic::Context& ctx,
                                            SourceMap& map, frontend::DiagnosticEngine& diags,
                                            const symbolic::GuardTolerance& tolerance) {
     std::optional<DerivedStrategy> derived =
-        DeriveStrategy(strategy, module, ctx, map, diags, tolerance);
+        DeriveStrategy(strategy, module, semantics, ctx, map, diags, tolerance);
     if (!derived) {
         return std::nullopt;
     }

@@ -30,7 +30,8 @@ struct DerivedStrategy {
 // Reports the reason to `diags` and returns nothing when the strategy cannot be derived.
 std::optional<DerivedStrategy>
 DeriveStrategy(const frontend::StrategyItem& strategy, const sema::LoadedModule& module,
-               symbolic::Context& ctx, lower::SourceMap& map, frontend::DiagnosticEngine& diags,
+               const sema::Semantics& semantics, symbolic::Context& ctx, lower::SourceMap& map,
+               frontend::DiagnosticEngine& diags,
                const symbolic::GuardTolerance& tolerance = symbolic::GuardTolerance::Double());
 
 // The strategy passes, in order, for a back end: DeriveStrategy, then the strategy as a kernel
@@ -38,7 +39,8 @@ DeriveStrategy(const frontend::StrategyItem& strategy, const sema::LoadedModule&
 // `diags` and returns nothing when the strategy cannot be derived.
 std::optional<StrategyKernel>
 DeriveKernel(const frontend::StrategyItem& strategy, const sema::LoadedModule& module,
-             symbolic::Context& ctx, SourceMap& map, frontend::DiagnosticEngine& diags,
+             const sema::Semantics& semantics, symbolic::Context& ctx, SourceMap& map,
+             frontend::DiagnosticEngine& diags,
              const symbolic::GuardTolerance& tolerance = symbolic::GuardTolerance::Double());
 
 } // namespace aether::lower

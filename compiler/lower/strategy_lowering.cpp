@@ -26,22 +26,23 @@ Expr ChoiceProbability(const LoweredBranch& branch, symbolic::Context& context) 
     return symbolic::Simplify(p);
 }
 
-std::variant<LoweredStrategy, LoweringError> LowerStrategy(const StrategyItem& strategy,
-                                                           const sema::LoadedModule& module,
-                                                           symbolic::Context& context,
-                                                           SourceMap& sources) {
+std::variant<LoweredStrategy, LoweringError>
+LowerStrategy(const StrategyItem& strategy, const sema::LoadedModule& module,
+              const sema::Semantics& semantics, symbolic::Context& context, SourceMap& sources) {
     try {
-        return Lowering(module, context, sources).Run(strategy);
+        return Lowering(module, semantics, context, sources).Run(strategy);
     } catch (const Failure& f) {
         return f.error;
     }
 }
 
 std::variant<std::vector<Expr>, LoweringError>
-LowerInverse(const StrategyItem& strategy, const sema::LoadedModule& module, Expr point,
-             int uniformCount, symbolic::Context& context, SourceMap& sources) {
+LowerInverse(const StrategyItem& strategy, const sema::LoadedModule& module,
+             const sema::Semantics& semantics, Expr point, int uniformCount,
+             symbolic::Context& context, SourceMap& sources) {
     try {
-        return Lowering(module, context, sources).RunInverse(strategy, point, uniformCount);
+        return Lowering(module, semantics, context, sources)
+            .RunInverse(strategy, point, uniformCount);
     } catch (const Failure& f) {
         return f.error;
     }

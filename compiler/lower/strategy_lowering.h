@@ -6,6 +6,7 @@
 
 #include "frontend/ast.h"
 #include "sema/module_loader.h"
+#include "sema/semantics.h"
 #include "symbolic/context.h"
 #include "symbolic/expr.h"
 
@@ -90,16 +91,17 @@ struct LoweringError {
     std::string message;
 };
 
-std::variant<LoweredStrategy, LoweringError> LowerStrategy(const frontend::StrategyItem& strategy,
-                                                           const sema::LoadedModule& module,
-                                                           symbolic::Context& context,
-                                                           SourceMap& sources);
+// `semantics` are the checker's tables for the program (sema/semantics.h): what the strategy's
+// names and calls resolve to, and calls' arguments in parameter order.
+std::variant<LoweredStrategy, LoweringError>
+LowerStrategy(const frontend::StrategyItem& strategy, const sema::LoadedModule& module,
+              const sema::Semantics& semantics, symbolic::Context& context, SourceMap& sources);
 
 // The strategy's user-supplied inverse (`inverse (x: T) { ... }`, which it must have): the
 // uniforms u0, u1, ... as expressions in `point`, which stands for the inverse's parameter.
 std::variant<std::vector<symbolic::Expr>, LoweringError>
 LowerInverse(const frontend::StrategyItem& strategy, const sema::LoadedModule& module,
-             symbolic::Expr point, int uniformCount, symbolic::Context& context,
-             SourceMap& sources);
+             const sema::Semantics& semantics, symbolic::Expr point, int uniformCount,
+             symbolic::Context& context, SourceMap& sources);
 
 } // namespace aether::lower

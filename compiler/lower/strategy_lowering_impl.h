@@ -4,6 +4,7 @@
 #pragma once
 
 #include "frontend/ast_visitor.h"
+#include "language/builtins.h"
 #include "lower/exact_literal.h"
 #include "lower/strategy_lowering.h"
 #include "symbolic/ops.h"
@@ -35,8 +36,9 @@ constexpr int kMaxInlineDepth = 64;
 
 class Lowering : public ExprVisitor<Lowering, Expr> {
 public:
-    Lowering(const sema::LoadedModule& module, symbolic::Context& ctx, SourceMap& sources)
-        : module_(module), ctx_(ctx), sources_(sources) {}
+    Lowering(const sema::LoadedModule& module, const sema::Semantics& semantics,
+             symbolic::Context& ctx, SourceMap& sources)
+        : module_(module), semantics_(semantics), ctx_(ctx), sources_(sources) {}
 
     using ExprVisitor::Visit;
 
@@ -133,11 +135,14 @@ public:
                 return it->second;
             }
         }
-        if (e.name == "pi") {
-            return ctx_.Pi();
-        }
-        if (const Item* item = FindItem(e.name)) {
-            if (const auto* c = item->As<ConstItem>()) {
+        // Anything but a local: what sema resolved the name to.
+        if (const sema::Resolution* r = semantics_.ResolutionOf(e)) {
+            if (r->kind == sema::Resolution::Kind::Builtin
+                && r->builtin->id == language::BuiltinId::Pi) {
+                return ctx_.Pi();
+            }
+            if (const auto* c =
+                    r->kind == sema::Resolution::Kind::Item ? r->item->As<ConstItem>() : nullptr) {
                 return Visit(*c->value);
             }
         }
@@ -203,6 +208,12 @@ public:
     Expr VisitCall(const CallExpr& e);
 
     Expr VisitMember(const MemberExpr& e) {
+        // alias.constant: a constant of a module imported under an alias.
+        if (const sema::Resolution* r = semantics_.ItemOf(e)) {
+            if (const auto* c = r->item->As<ConstItem>()) {
+                return Visit(*c->value);
+            }
+        }
         Expr base = Visit(*e.base);
         static const std::string kComponents = "xyzw";
         const size_t i = kComponents.find(e.member.name);
@@ -307,28 +318,6 @@ private:
         return Tag(ctx_.Parameter(p.name.name, *shape, orthonormal), p.range);
     }
 
-    const Item* FindItem(const std::string& name) const {
-        auto find = [&](const sema::LoadedModule& m) -> const Item* {
-            for (const ItemPtr& item : m.ast.items) {
-                if (item->name.name == name) {
-                    return item.get();
-                }
-            }
-            return nullptr;
-        };
-        if (const Item* own = find(module_)) {
-            return own;
-        }
-        for (size_t i = 0; i < module_.imports.size(); ++i) {
-            if (module_.imports[i] && !module_.ast.imports[i].alias) {
-                if (const Item* item = find(*module_.imports[i])) {
-                    return item;
-                }
-            }
-        }
-        return nullptr;
-    }
-
     // A strategy or function body: lets, then the returned value (or the block's value).
     Expr LowerBody(const Block& body, SourceRange owner) {
         scopes_.emplace_back();
@@ -393,6 +382,7 @@ private:
     Expr Inline(const CallExpr& e, const Item& item, const std::vector<Expr>& args);
 
     const sema::LoadedModule& module_;
+    const sema::Semantics& semantics_;
     symbolic::Context& ctx_;
     SourceMap& sources_;
     std::vector<Scope> scopes_;

@@ -15,6 +15,7 @@ struct Lowered {
     frontend::SourceManager sources;
     frontend::DiagnosticEngine diags;
     sema::Program program;
+    sema::Semantics semantics;
     symbolic::Context ctx;
     lower::SourceMap map;
     std::variant<lower::LoweredStrategy, lower::LoweringError> result;
@@ -23,11 +24,11 @@ struct Lowered {
 // Checks `text` (which must be free of errors) and lowers its strategy `name`.
 void Lower(Lowered& l, const std::string& text, const std::string& name) {
     l.program = sema::LoadSource("test.aeth", text, l.sources, l.diags);
-    sema::CheckProgram(l.program, l.diags);
+    l.semantics = sema::CheckProgram(l.program, l.diags);
     REQUIRE(l.diags.ErrorCount() == 0);
     for (const auto& item : l.program.modules[0]->ast.items) {
         if (const auto* s = item->As<frontend::StrategyItem>(); s && s->name.name == name) {
-            l.result = lower::LowerStrategy(*s, *l.program.modules[0], l.ctx, l.map);
+            l.result = lower::LowerStrategy(*s, *l.program.modules[0], l.semantics, l.ctx, l.map);
             return;
         }
     }

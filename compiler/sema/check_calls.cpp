@@ -141,6 +141,8 @@ const Type* BodyChecker::VisitMember(const MemberExpr& e) {
                 return types_.Error();
             }
             IndexItem(e.member.range, Visible{item, imported, alias});
+            program_.semantics.memberItems[&e] = {
+                Resolution::Kind::Item, {}, item, imported, nullptr};
             return TypeOfItem(Visible{item, imported, alias});
         }
     }
@@ -259,6 +261,8 @@ const Type* BodyChecker::CheckItemCall(const CallExpr& e, const Visible& callee,
         }
     }
     program_.semantics.itemCallArguments[&e] = std::move(ordered);
+    program_.semantics.calledItems[&e] = {
+        Resolution::Kind::Item, {}, callee.item, callee.from, nullptr};
     for (size_t i = 0; i < parameters.size(); ++i) {
         if (!given[i] && !parameters[i].second) {
             Diagnostic& d = diags_.Report(DiagnosticKind::ArgumentMismatch, e.range,

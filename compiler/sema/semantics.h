@@ -50,6 +50,16 @@ struct Semantics {
         return it == itemCallArguments.end() ? nullptr : &it->second;
     }
 
+    // The item a call calls (by name, or as alias.item), null for calls of anything else.
+    const Resolution* CalleeOf(const frontend::CallExpr& e) const {
+        const auto it = calledItems.find(&e);
+        return it == calledItems.end() ? nullptr : &it->second;
+    }
+    // The item `alias.name` names, null for other member expressions.
+    const Resolution* ItemOf(const frontend::MemberExpr& e) const {
+        const auto it = memberItems.find(&e);
+        return it == memberItems.end() ? nullptr : &it->second;
+    }
     // The type a local was declared with, by its declaration's range.
     const Type* TypeOfLocal(frontend::SourceRange declaration) const {
         const auto it = localTypes.find(Key(declaration));
@@ -64,6 +74,8 @@ struct Semantics {
     std::unordered_map<const frontend::NameExpr*, Resolution> names;
     std::unordered_map<const frontend::CallExpr*, std::vector<const frontend::Expr*>>
         itemCallArguments;
+    std::unordered_map<const frontend::CallExpr*, Resolution> calledItems;
+    std::unordered_map<const frontend::MemberExpr*, Resolution> memberItems;
     std::unordered_map<uint64_t, const Type*> localTypes; // by Key(declaration)
     // The result type of each checked signature with a body (void where none is written).
     std::unordered_map<const frontend::Signature*, const Type*> resultTypes;

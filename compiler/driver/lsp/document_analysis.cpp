@@ -85,7 +85,7 @@ DocumentAnalysis::DocumentAnalysis(const std::string& path, const AnalysisOption
     program_ = sema::LoadProgram({path}, load, sources_, diags_);
     if (program_.rootCount > 0) {
         file_ = program_.modules.front()->file;
-        sema::CheckProgram(program_, diags_, &index_);
+        semantics_ = sema::CheckProgram(program_, diags_, &index_);
     }
 }
 
@@ -173,7 +173,7 @@ std::string DocumentAnalysis::DerivedDensity(const frontend::Item& item) const {
     lower::SourceMap map;
     frontend::DiagnosticEngine diags;
     const std::optional<lower::DerivedStrategy> derived =
-        lower::DeriveStrategy(*strategy, *owner, ctx, map, diags);
+        lower::DeriveStrategy(*strategy, *owner, semantics_, ctx, map, diags);
     if (!derived) {
         std::string reason = "its density cannot be derived";
         for (const frontend::Diagnostic& d : diags.Diagnostics()) {

@@ -9,6 +9,7 @@
 #include "frontend/diagnostics.h"
 #include "frontend/source_manager.h"
 #include "sema/module_loader.h"
+#include "sema/semantics.h"
 #include "sema/symbol_index.h"
 
 #include <map>
@@ -57,6 +58,7 @@ private:
     frontend::DiagnosticEngine diags_;
     sema::Program program_;
     sema::SymbolIndex index_;
+    sema::Semantics semantics_;
     const frontend::SourceFile* file_ = nullptr;
 };
 
