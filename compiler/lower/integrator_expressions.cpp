@@ -194,6 +194,7 @@ ir::ExprPtr Lowering::Call(const CallExpr& e) {
                           "calling '" + callee->name + "' in an integrator" + std::string(kNotYet)};
     }
     const size_t index = FunctionIndex(*function, *owner);
+    calls_.push_back({current_, index, callee->range});
     std::vector<ir::ExprPtr> args;
     for (size_t i = 0; i < ordered.size(); ++i) {
         if (!ordered[i]) {

@@ -1,5 +1,7 @@
 #include "lower/integrator_lowering_impl.h"
 
+#include <functional>
+
 namespace aether::lower {
 
 namespace integrator_lowering {
@@ -326,6 +328,35 @@ void Lowering::LowerFunction(const FunctionItem& f, size_t index) {
     Current().body = std::move(body);
 }
 
+// A function that calls itself, directly or not, would exhaust a render thread's stack on the
+// first path that recursed deeply enough: an error at the call that closes the cycle.
+void Lowering::RejectRecursion() const {
+    const size_t n = out_.functions.size();
+    std::vector<int> state(n, 0); // 0: not visited, 1: on the stack, 2: done
+    std::function<void(size_t)> visit = [&](size_t f) {
+        state[f] = 1;
+        for (const CallEdge& c : calls_) {
+            if (c.caller != f) {
+                continue;
+            }
+            if (state[c.callee] == 1) {
+                throw Unsupported{c.at, "'" + out_.functions[c.callee].name
+                                            + "' calls itself (through this call): recursion"
+                                            + kNotYet + "; a loop can do what it does"};
+            }
+            if (state[c.callee] == 0) {
+                visit(c.callee);
+            }
+        }
+        state[f] = 2;
+    };
+    for (size_t f = 0; f < n; ++f) {
+        if (state[f] == 0) {
+            visit(f);
+        }
+    }
+}
+
 ir::Integrator Lowering::Run() {
     out_.name = integrator_.name.name;
     out_.sourceFile = module_.file->Name();
@@ -375,6 +406,7 @@ ir::Integrator Lowering::Run() {
         const auto [f, index] = pending_[next];
         LowerFunction(*f, index);
     }
+    RejectRecursion();
     return std::move(out_);
 }
 

@@ -72,6 +72,13 @@ private:
     // The function being lowered, by index: lowering a call can add functions, which moves
     // the others.
     size_t current_ = 0;
+    // Every call between functions (caller, callee, where), for the recursion check.
+    struct CallEdge {
+        size_t caller, callee;
+        SourceRange at;
+    };
+    std::vector<CallEdge> calls_;
+    void RejectRecursion() const;
     ir::Function& Current() { return out_.functions[current_]; }
     std::map<uint64_t, const ir::Variable*> locals_;  // by declaration
     std::map<uint64_t, size_t> parameters_;           // integrator parameters

@@ -268,7 +268,13 @@ Path Path::Concat(const Path& other, const char* where) const {
     p.CopySlots(*this, 0, vertexCount_, 0);
     p.CopySlots(other, 0, other.vertexCount_, vertexCount_);
     p.slotCount_ = p.vertexCount_ = vertexCount_ + other.vertexCount_;
-    p.joined_ = where;
+    // Pieces of one sampled path put back in order (cam.slice(0, k).concat(cam.slice(k, n)))
+    // are that path's prefix again, with all it has; anything else is joined.
+    bool sampledOrder = !joined_ && !other.joined_;
+    for (int i = 0; sampledOrder && i < p.vertexCount_; ++i) {
+        sampledOrder = p.NodeAt(i).previous == (i == 0 ? nullptr : p.SlotAt(i - 1).node);
+    }
+    p.joined_ = sampledOrder ? nullptr : where;
     return p;
 }
 

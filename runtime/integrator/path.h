@@ -216,10 +216,11 @@ public:
     Path SliceView(int64_t i, int64_t j) const;
     // p.concat(q): p's sampled vertices, then q's; p.reverse(): p's in the opposite order.
     // The vertices are shared, not copied. Their densities and the integrand are those of the
-    // order they were sampled in, so a joined path (a concatenation or a reversal, and slices
-    // of one) answers size(), back(), slice() and project() but not pdf(), the integrand,
-    // MIS weights or appends: those are IntegratorErrors at `where`, the join's position,
-    // until reversed densities exist. Both need every reserved slot sampled.
+    // order they were sampled in, so a joined path (a reversal, a concatenation other than of
+    // pieces of one path put back in order, and slices of one) answers size(), back(), slice() and
+    // project() but not pdf(), the integrand, MIS weights or appends: those are IntegratorErrors at
+    // `where`, the join's position, until reversed densities exist. Both need every reserved slot
+    // sampled.
     Path Concat(const Path& other, const char* where) const;
     Path Reverse(const char* where) const;
     bool Joined() const { return joined_ != nullptr; }

@@ -4,4 +4,5 @@ aether_add_library(aether_codegen_integrator
         cpp_names.cpp
         integrator_emitter.cpp
         combine_emitter.cpp
+        plugin_emitter.cpp
     DEPENDS aether_language aether_lower aether_codegen_cpp)

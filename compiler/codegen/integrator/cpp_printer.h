@@ -1,6 +1,6 @@
 // The integrator back end's state, shared by its translation units (integrator_emitter.cpp:
-// the plugin, functions, statements and expressions; combine_emitter.cpp: combine). Internal
-// to codegen/integrator.
+// functions, statements and expressions; combine_emitter.cpp: combine; plugin_emitter.cpp: the
+// plugin around them). Internal to codegen/integrator.
 #pragma once
 
 #include "lower/integrator_ir.h"
