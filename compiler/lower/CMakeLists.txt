@@ -15,6 +15,7 @@ aether_add_library(aether_lower
         fuse_contributions.cpp
         slice_views.cpp
         pair_candidates.cpp
+        bound_loops.cpp
         pipeline.cpp
         strategy_derivation.cpp
     DEPENDS aether_language aether_sema aether_symbolic)

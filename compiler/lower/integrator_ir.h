@@ -120,6 +120,9 @@ struct Stmt {
     RuntimeStrategy strategy = RuntimeStrategy::SensorPosition; // Append
     Heuristic heuristic = Heuristic::Balance;                   // Combine
     std::shared_ptr<const StaticPairing> pairing;               // Combine, once paired
+    // While, ForRange: whether each iteration checks for an interrupted render (bound-loops
+    // clears it for ranges of a few iterations, which end soon anyway).
+    bool checksInterrupt = true;
     // Combine: the candidates the body changes (locals it appends to, samples or assigns),
     // which the weights must see as they were, so they are held by copy.
     std::vector<bool> copied;

@@ -88,7 +88,8 @@ private:
             nested(s.body);
             break;
         case StmtKind::ForRange:
-            out << "for " << LocalName(*s.variable) << " in " << operand(0) << " .. " << operand(1);
+            out << "for " << LocalName(*s.variable) << " in " << operand(0) << " .. " << operand(1)
+                << (s.checksInterrupt ? "" : " bounded");
             nested(s.body);
             break;
         case StmtKind::ForEach:

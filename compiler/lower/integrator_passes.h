@@ -21,4 +21,9 @@ void SliceViews(ir::Integrator& integrator);
 // that lets weights evaluate only the slots where candidates differ.
 void PairCandidates(ir::Integrator& integrator);
 
+// Range loops whose trip count is small by construction (their end at most a path's or an
+// array's size plus a constant, from a start no lower than a small constant) need not check for
+// an interrupted render at each iteration: they end soon anyway.
+void BoundLoops(ir::Integrator& integrator);
+
 } // namespace aether::lower

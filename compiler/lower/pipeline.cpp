@@ -10,7 +10,7 @@ namespace aether::lower {
 
 namespace {
 
-constexpr std::array<Pass, 6> kPasses = {{
+constexpr std::array<Pass, 7> kPasses = {{
     {"lower-strategy", PassSubject::Strategy,
      "a strategy's body as one symbolic expression per branch of its discrete choices", nullptr},
     {"derive-density", PassSubject::Strategy,
@@ -26,6 +26,9 @@ constexpr std::array<Pass, 6> kPasses = {{
     {"pair-candidates", PassSubject::Integrator,
      "combine's candidates of known strategies: weights from the slots that differ",
      PairCandidates},
+    {"bound-loops", PassSubject::Integrator,
+     "range loops of a few iterations (up to a path's size) without the interrupt check",
+     BoundLoops},
 }};
 
 } // namespace

@@ -229,8 +229,10 @@ void CppPrinter::Statement(const Stmt& s, int indent) {
         return;
     case StmtKind::While:
         // A loop the program never leaves still stops a render that was interrupted.
-        out_ << pad << "while (" << operand(0) << ") {\n"
-             << pad << "    context.CheckInterrupt();\n";
+        out_ << pad << "while (" << operand(0) << ") {\n";
+        if (s.checksInterrupt) {
+            out_ << pad << "    context.CheckInterrupt();\n";
+        }
         Statements(s.body, indent + 1);
         out_ << pad << "}\n";
         return;
@@ -240,8 +242,12 @@ void CppPrinter::Statement(const Stmt& s, int indent) {
         Push();
         const std::string end = Temporary("end");
         const std::string var = Declare(*s.variable);
+        // A range as long as the program likes stops on Ctrl-C, as a while loop does.
         out_ << pad << "for (int64_t " << var << " = " << begin << ", " << end << " = " << last
              << "; " << var << " < " << end << "; ++" << var << ") {\n";
+        if (s.checksInterrupt) {
+            out_ << pad << "    context.CheckInterrupt();\n";
+        }
         Statements(s.body, indent + 1);
         Pop();
         out_ << pad << "}\n";
