@@ -67,20 +67,24 @@ ExitCode RunCompile(const CompileOptions& opts, std::ostream& out, std::ostream&
         }
         return ExitCode::Success;
     }
-    if (opts.files.empty() || opts.outputDir.empty()) {
-        err << "aethc compile: error: "
-            << (opts.files.empty() ? "no .aeth file given" : "-o DIR is required")
-            << "\nRun with --help for more information.\n";
-        return ExitCode::UserError;
+    // Command-line mistakes, as CLI11 reports its own (exit code 2): the files and -o are
+    // required unless --print-passes is given, which CLI11 cannot say.
+    const auto usage = [&](const std::string& message) {
+        err << "aethc: error: " << message << "\nRun 'aethc help compile' for usage.\n";
+        return ExitCode::Usage;
+    };
+    if (opts.files.empty()) {
+        return usage("files is required");
+    }
+    if (opts.outputDir.empty()) {
+        return usage("-o is required");
     }
     if (!opts.dumpAfter.empty() && !lower::FindPass(opts.dumpAfter)) {
         std::string names;
         for (const lower::Pass& pass : lower::Passes()) {
             names += (names.empty() ? "" : ", ") + std::string(pass.name);
         }
-        err << "aethc compile: error: --dump-after: no pass '" << opts.dumpAfter
-            << "' (the passes: " << names << ")\n";
-        return ExitCode::UserError;
+        return usage("--dump-after: no pass '" + opts.dumpAfter + "' (the passes: " + names + ")");
     }
     frontend::SourceManager sources;
     frontend::DiagnosticEngine diags;
