@@ -130,11 +130,13 @@ Image Render(const RenderOptions& options, const PixelRadianceFunction& radiance
     char line[320];
     const double rate = seconds > 0 ? static_cast<double>(result.samples) / seconds * 1e-6 : 0.0;
     const auto nonFinite = static_cast<unsigned long long>(result.estimator.nonFinite);
+    const bool failed = options.failed && options.failed->load(std::memory_order_relaxed);
     if (result.cancelled) {
         std::snprintf(line, sizeof line,
-                      "cancelled %dx%d, %d spp, %d threads after %.3f s with %.1f%% of the "
+                      "%s %dx%d, %d spp, %d threads after %.3f s with %.1f%% of the "
                       "samples (%.2f M samples/s, %llu non-finite dropped)\n",
-                      w, h, options.samplesPerPixel, threads, seconds,
+                      failed ? "stopped by the integrator's error:" : "cancelled", w, h,
+                      options.samplesPerPixel, threads, seconds,
                       all > 0 ? 100.0 * static_cast<double>(result.samples) / all : 0.0, rate,
                       nonFinite);
     } else {
