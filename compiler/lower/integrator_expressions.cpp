@@ -10,9 +10,8 @@ ir::ExprPtr Lowering::LowerAs(const Expr& e, const Type& wanted) {
 ir::ExprPtr Lowering::Convert(ir::ExprPtr value, const Type& wanted) {
     // The one implicit conversion of the language: an int where a float is expected.
     if (value->type.Is(TypeKind::Int) && (wanted.Is(TypeKind::Float) || wanted.Is(TypeKind::Rgb))) {
-        ir::ExprPtr converted =
-            ir::MakeExpr(ir::ExprKind::Builtin, Type::Of(TypeKind::Float), {value});
-        std::const_pointer_cast<ir::Expr>(converted)->builtin = language::BuiltinId::Float;
+        auto converted = ir::MakeExpr(ir::ExprKind::Builtin, Type::Of(TypeKind::Float), {value});
+        converted->builtin = language::BuiltinId::Float;
         return converted;
     }
     return value;
@@ -22,19 +21,17 @@ ir::ExprPtr Lowering::Lower(const Expr& e) {
     using K = ir::ExprKind;
     switch (e.kind) {
     case ExprKind::IntLiteral: {
-        auto x = std::make_shared<ir::Expr>(*ir::MakeExpr(K::IntLiteral, Type::Of(TypeKind::Int)));
+        auto x = ir::MakeExpr(K::IntLiteral, Type::Of(TypeKind::Int));
         x->integer = static_cast<int64_t>(e.As<IntLiteralExpr>()->value);
         return x;
     }
     case ExprKind::FloatLiteral: {
-        auto x =
-            std::make_shared<ir::Expr>(*ir::MakeExpr(K::FloatLiteral, Type::Of(TypeKind::Float)));
+        auto x = ir::MakeExpr(K::FloatLiteral, Type::Of(TypeKind::Float));
         x->spelling = e.As<FloatLiteralExpr>()->spelling;
         return x;
     }
     case ExprKind::BoolLiteral: {
-        auto x =
-            std::make_shared<ir::Expr>(*ir::MakeExpr(K::BoolLiteral, Type::Of(TypeKind::Bool)));
+        auto x = ir::MakeExpr(K::BoolLiteral, Type::Of(TypeKind::Bool));
         x->integer = e.As<BoolLiteralExpr>()->value ? 1 : 0;
         return x;
     }
@@ -42,8 +39,7 @@ ir::ExprPtr Lowering::Lower(const Expr& e) {
         return Name(*e.As<NameExpr>());
     case ExprKind::Unary: {
         const auto& u = *e.As<UnaryExpr>();
-        auto x =
-            std::make_shared<ir::Expr>(*ir::MakeExpr(K::Unary, TypeOf(e), {Lower(*u.operand)}));
+        auto x = ir::MakeExpr(K::Unary, TypeOf(e), {Lower(*u.operand)});
         x->unaryOp = static_cast<ir::UnaryOp>(u.op);
         return x;
     }
@@ -54,8 +50,8 @@ ir::ExprPtr Lowering::Lower(const Expr& e) {
         const Type lt = TypeOf(*b.lhs), rt = TypeOf(*b.rhs);
         const bool mixed = !(lt == rt);
         const Type wanted = mixed ? Type::Of(TypeKind::Float) : lt;
-        auto x = std::make_shared<ir::Expr>(
-            *ir::MakeExpr(K::Binary, result, {LowerAs(*b.lhs, wanted), LowerAs(*b.rhs, wanted)}));
+        auto x =
+            ir::MakeExpr(K::Binary, result, {LowerAs(*b.lhs, wanted), LowerAs(*b.rhs, wanted)});
         x->binaryOp = static_cast<ir::BinaryOp>(b.op);
         return x;
     }
@@ -118,22 +114,19 @@ ir::ExprPtr Lowering::Name(const NameExpr& e) {
     if (r && r->kind == sema::Resolution::Kind::Local) {
         const uint64_t key = sema::Semantics::Key(r->declaration);
         if (const auto it = locals_.find(key); it != locals_.end()) {
-            auto x =
-                std::make_shared<ir::Expr>(*ir::MakeExpr(ir::ExprKind::Local, it->second->type));
+            auto x = ir::MakeExpr(ir::ExprKind::Local, it->second->type);
             x->variable = it->second;
             return x;
         }
         if (const auto it = parameters_.find(key); it != parameters_.end()) {
-            auto x = std::make_shared<ir::Expr>(
-                *ir::MakeExpr(ir::ExprKind::Parameter, out_.parameters[it->second].type));
+            auto x = ir::MakeExpr(ir::ExprKind::Parameter, out_.parameters[it->second].type);
             x->integer = static_cast<int64_t>(it->second);
             return x;
         }
     }
     if (r && r->kind == sema::Resolution::Kind::Builtin) {
         if (r->builtin->kind == language::BuiltinKind::Constant && !r->builtin->cpp.empty()) {
-            auto x = std::make_shared<ir::Expr>(
-                *ir::MakeExpr(ir::ExprKind::Builtin, Type::Of(TypeKind::Float)));
+            auto x = ir::MakeExpr(ir::ExprKind::Builtin, Type::Of(TypeKind::Float));
             x->builtin = r->builtin->id;
             return x;
         }
@@ -203,8 +196,7 @@ ir::ExprPtr Lowering::Call(const CallExpr& e) {
         const sema::Type* p = semantics_.TypeOfLocal(function->signature.parameters[i].name.range);
         args.push_back(LowerAs(*ordered[i], TypeOf(p, ordered[i]->range)));
     }
-    auto x =
-        std::make_shared<ir::Expr>(*ir::MakeExpr(ir::ExprKind::Call, TypeOf(e), std::move(args)));
+    auto x = ir::MakeExpr(ir::ExprKind::Call, TypeOf(e), std::move(args));
     x->integer = static_cast<int64_t>(index);
     return x;
 }
@@ -236,7 +228,7 @@ ir::ExprPtr Lowering::Builtin(const language::Builtin& builtin, const CallExpr& 
                             && (result.Is(TypeKind::Float) || result.Is(TypeKind::Rgb));
         args.push_back(floats ? LowerAs(*a.value, Type::Of(TypeKind::Float)) : Lower(*a.value));
     }
-    auto x = std::make_shared<ir::Expr>(*ir::MakeExpr(K::Builtin, result, std::move(args)));
+    auto x = ir::MakeExpr(K::Builtin, result, std::move(args));
     x->builtin = builtin.id;
     return x;
 }
@@ -260,9 +252,8 @@ ir::ExprPtr Lowering::Method(const MemberExpr& m, const CallExpr& e) {
             for (ir::ExprPtr& a : Arguments(e)) {
                 operands.push_back(std::move(a));
             }
-            auto x = std::make_shared<ir::Expr>(
-                *ir::MakeExpr(name == "concat" ? K::PathConcat : K::PathReverse,
-                              Type::Of(TypeKind::Path), std::move(operands)));
+            auto x = ir::MakeExpr(name == "concat" ? K::PathConcat : K::PathReverse,
+                                  Type::Of(TypeKind::Path), std::move(operands));
             const ir::Location at = LocationOf(e.range);
             x->spelling = at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column);
             return x;

@@ -75,7 +75,7 @@ const char* Spelling(Heuristic h) {
     return kSpellings[static_cast<size_t>(h)];
 }
 
-ExprPtr MakeExpr(ExprKind kind, Type type, std::vector<ExprPtr> operands) {
+std::shared_ptr<Expr> MakeExpr(ExprKind kind, Type type, std::vector<ExprPtr> operands) {
     auto e = std::make_shared<Expr>();
     e->kind = kind;
     e->type = std::move(type);

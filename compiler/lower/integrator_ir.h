@@ -153,8 +153,8 @@ struct Integrator {
     size_t entry = 0; // the index of `pixel`
 };
 
-// Shorthands for building nodes.
-ExprPtr MakeExpr(ExprKind kind, Type type, std::vector<ExprPtr> operands = {});
+// Shorthands for building nodes: a new node, mutable until it is handed on as an ExprPtr.
+std::shared_ptr<Expr> MakeExpr(ExprKind kind, Type type, std::vector<ExprPtr> operands = {});
 // The node with other operands, or the node itself where they are the same.
 ExprPtr WithOperands(const ExprPtr& e, std::vector<ExprPtr> operands);
 

@@ -73,8 +73,9 @@ const ir::Variable* Lowering::Declare(const Identifier& name, bool isMutable) {
     return raw;
 }
 
-ir::StmtPtr Lowering::Make(ir::StmtKind kind, SourceRange where, std::vector<ir::ExprPtr> operands,
-                           const ir::Variable* variable) {
+std::shared_ptr<ir::Stmt> Lowering::Make(ir::StmtKind kind, SourceRange where,
+                                         std::vector<ir::ExprPtr> operands,
+                                         const ir::Variable* variable) {
     auto s = std::make_shared<ir::Stmt>();
     s->kind = kind;
     s->location = LocationOf(where);
@@ -100,8 +101,8 @@ void Lowering::Bind(const Binding& b, ir::ExprPtr value, ir::Body& out, SourceRa
     }
     // A tuple taken apart: its elements, each from the tuple evaluated once.
     for (size_t i = 0; i < b.elements.size(); ++i) {
-        auto element = std::make_shared<ir::Expr>(
-            *ir::MakeExpr(ir::ExprKind::TupleElement, value->type.elements.at(i), {value}));
+        auto element =
+            ir::MakeExpr(ir::ExprKind::TupleElement, value->type.elements.at(i), {value});
         element->integer = static_cast<int64_t>(i);
         Bind(b.elements[i], element, out, where);
     }
@@ -122,7 +123,7 @@ void Lowering::Statement(const Stmt& s, ir::Body& out) {
             const ir::Variable* v = tuple.get();
             Current().variables.push_back(std::move(tuple));
             out.push_back(Make(SK::Declare, s.range, {value}, v));
-            auto local = std::make_shared<ir::Expr>(*ir::MakeExpr(ir::ExprKind::Local, v->type));
+            auto local = ir::MakeExpr(ir::ExprKind::Local, v->type);
             local->variable = v;
             value = local;
         }
@@ -141,15 +142,14 @@ void Lowering::Statement(const Stmt& s, ir::Body& out) {
         if (target->kind != ir::ExprKind::Local) {
             throw Unsupported{a.target->range, "assigning to this" + std::string(kNotYet)};
         }
-        auto stmt = std::make_shared<ir::Stmt>(
-            *Make(SK::Assign, s.range, {LowerAs(*a.value, target->type)}, target->variable));
+        auto stmt = Make(SK::Assign, s.range, {LowerAs(*a.value, target->type)}, target->variable);
         stmt->assignOp = static_cast<ir::AssignOp>(a.op);
         out.push_back(stmt);
         return;
     }
     case StmtKind::If: {
         const auto& i = *s.As<IfStmt>();
-        auto stmt = std::make_shared<ir::Stmt>(*Make(SK::If, s.range, {Lower(*i.condition)}));
+        auto stmt = Make(SK::If, s.range, {Lower(*i.condition)});
         Block(*i.thenBlock, stmt->body);
         if (i.elseBranch) {
             Statement(*i.elseBranch, stmt->otherwise);
@@ -159,7 +159,7 @@ void Lowering::Statement(const Stmt& s, ir::Body& out) {
     }
     case StmtKind::While: {
         const auto& w = *s.As<WhileStmt>();
-        auto stmt = std::make_shared<ir::Stmt>(*Make(SK::While, s.range, {Lower(*w.condition)}));
+        auto stmt = Make(SK::While, s.range, {Lower(*w.condition)});
         Block(*w.body, stmt->body);
         out.push_back(stmt);
         return;
@@ -184,7 +184,7 @@ void Lowering::Statement(const Stmt& s, ir::Body& out) {
         ExpressionStatement(*s.As<ExprStmt>()->expr, out, s.range);
         return;
     case StmtKind::Block: {
-        auto stmt = std::make_shared<ir::Stmt>(*Make(SK::Block, s.range));
+        auto stmt = Make(SK::Block, s.range);
         Block(*s.As<BlockStmt>()->block, stmt->body);
         out.push_back(stmt);
         return;
@@ -238,8 +238,7 @@ void Lowering::ExpressionStatement(const Expr& e, ir::Body& out, SourceRange whe
                                   + "' has no implementation in the runtime",
                               DiagnosticKind::NoRuntimeStrategy};
         }
-        auto stmt = std::make_shared<ir::Stmt>(
-            *Make(ir::StmtKind::Append, where, Arguments(*call, 1), base->variable));
+        auto stmt = Make(ir::StmtKind::Append, where, Arguments(*call, 1), base->variable);
         stmt->strategy = *strategy;
         out.push_back(stmt);
         return;
@@ -250,8 +249,7 @@ void Lowering::ExpressionStatement(const Expr& e, ir::Body& out, SourceRange whe
 void Lowering::For(const ForStmt& s, ir::Body& out) {
     if (s.end) {
         const ir::ExprPtr begin = Lower(*s.begin), end = Lower(*s.end);
-        auto stmt = std::make_shared<ir::Stmt>(
-            *Make(ir::StmtKind::ForRange, s.range, {begin, end}, Declare(s.variable, false)));
+        auto stmt = Make(ir::StmtKind::ForRange, s.range, {begin, end}, Declare(s.variable, false));
         Block(*s.body, stmt->body);
         out.push_back(stmt);
         return;
@@ -276,8 +274,8 @@ void Lowering::For(const ForStmt& s, ir::Body& out) {
                                                + std::to_string(kMaxCombineCandidates)
                                                + " candidate paths (or one [Path])"};
         }
-        auto stmt = std::make_shared<ir::Stmt>(*Make(
-            ir::StmtKind::Combine, s.range, std::move(candidates), Declare(s.variable, false)));
+        auto stmt =
+            Make(ir::StmtKind::Combine, s.range, std::move(candidates), Declare(s.variable, false));
         stmt->heuristic = kHeuristics.at(h);
         Block(*s.body, stmt->body);
         for (const ir::ExprPtr& c : stmt->operands) {
@@ -291,8 +289,7 @@ void Lowering::For(const ForStmt& s, ir::Body& out) {
     if (!sequence->type.Is(TypeKind::PathArray)) {
         throw Unsupported{s.begin->range, "iterating over this" + std::string(kNotYet)};
     }
-    auto stmt = std::make_shared<ir::Stmt>(
-        *Make(ir::StmtKind::ForEach, s.range, {sequence}, Declare(s.variable, false)));
+    auto stmt = Make(ir::StmtKind::ForEach, s.range, {sequence}, Declare(s.variable, false));
     Block(*s.body, stmt->body);
     out.push_back(stmt);
 }

@@ -60,8 +60,9 @@ private:
     void Bind(const Binding& b, ir::ExprPtr value, ir::Body& out, SourceRange where);
     void ExpressionStatement(const Expr& e, ir::Body& out, SourceRange where);
     void For(const ForStmt& s, ir::Body& out);
-    ir::StmtPtr Make(ir::StmtKind kind, SourceRange where, std::vector<ir::ExprPtr> operands = {},
-                     const ir::Variable* variable = nullptr);
+    std::shared_ptr<ir::Stmt> Make(ir::StmtKind kind, SourceRange where,
+                                   std::vector<ir::ExprPtr> operands = {},
+                                   const ir::Variable* variable = nullptr);
 
     void LowerFunction(const FunctionItem& f, size_t index);
 
