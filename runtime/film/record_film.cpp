@@ -6,32 +6,30 @@
 
 namespace aether::rt {
 
-RecordFilm::RecordFilm(int width, int height) : width_(width), height_(height) {
-    if (width <= 0 || height <= 0) {
-        throw std::invalid_argument("film dimensions must be positive");
-    }
+RecordFilm::RecordFilm(int width, int height)
+    : width_(width), height_(height), sums_(width, height, PixelFilter::Box(0.5f)) {
     const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height) * 3;
-    sums_ = std::make_unique<std::atomic<int64_t>[]>(n);
     squares_ = std::make_unique<std::atomic<double>[]>(n);
     for (size_t i = 0; i < n; ++i) {
-        sums_[i].store(0, std::memory_order_relaxed);
         squares_[i].store(0, std::memory_order_relaxed);
     }
 }
 
 void RecordFilm::AddSample(int x, int y, const Rgb& total) {
-    const bool inRange = std::abs(total.r) <= kMaxValue && std::abs(total.g) <= kMaxValue
-                         && std::abs(total.b) <= kMaxValue; // false for NaN as well
-    if (!inRange || x < 0 || y < 0 || x >= width_ || y >= height_) {
+    if (x < 0 || y < 0 || x >= width_ || y >= height_) {
         Drop();
+        return;
+    }
+    // At the pixel's centre the one-pixel box reaches that pixel alone, with weight 1. A total
+    // the splat film drops (too large, not finite) has its square dropped with it.
+    const long long dropped = sums_.DroppedSplats();
+    sums_.AddSplat({static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f}, total);
+    if (sums_.DroppedSplats() != dropped) {
         return;
     }
     const size_t i =
         (static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x)) * 3;
-    const double unit = std::ldexp(1.0, kFractionBits);
     for (size_t c = 0; c < 3; ++c) {
-        sums_[i + c].fetch_add(static_cast<int64_t>(std::llround(double(total[c]) * unit)),
-                               std::memory_order_relaxed);
         const double square = double(total[c]) * double(total[c]);
         double old = squares_[i + c].load(std::memory_order_relaxed);
         while (
@@ -48,17 +46,22 @@ void RecordFilm::AddTo(Image& image, Image* standardError, int samplesPerPixel) 
         throw std::invalid_argument("records need RGB images of the film's size");
     }
     const double n = std::max(1, samplesPerPixel);
-    const double unit = std::ldexp(1.0, -kFractionBits);
-    const size_t count = static_cast<size_t>(width_) * static_cast<size_t>(height_) * 3;
-    for (size_t i = 0; i < count; ++i) {
-        const double mean =
-            static_cast<double>(sums_[i].load(std::memory_order_relaxed)) * unit / n;
-        image.pixels[i] += static_cast<float>(mean);
-        if (standardError && n > 1) {
-            const double squares = squares_[i].load(std::memory_order_relaxed) / n;
-            const double variance = std::max(0.0, squares - mean * mean) / (n - 1);
-            const double own = standardError->pixels[i];
-            standardError->pixels[i] = static_cast<float>(std::sqrt(own * own + variance));
+    for (int y = 0; y < height_; ++y) {
+        for (int x = 0; x < width_; ++x) {
+            const Rgb sum = sums_.Sum(x, y);
+            const size_t pixel =
+                static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x);
+            for (size_t c = 0; c < 3; ++c) {
+                const size_t i = pixel * 3 + c;
+                const double mean = static_cast<double>(sum[c]) / n;
+                image.pixels[i] += static_cast<float>(mean);
+                if (standardError && n > 1) {
+                    const double squares = squares_[i].load(std::memory_order_relaxed) / n;
+                    const double variance = std::max(0.0, squares - mean * mean) / (n - 1);
+                    const double own = standardError->pixels[i];
+                    standardError->pixels[i] = static_cast<float>(std::sqrt(own * own + variance));
+                }
+            }
         }
     }
 }

@@ -4,10 +4,12 @@
 // are fixed point (as SplatFilm's), so the image does not depend on the order in which threads
 // record; the squares are doubles (only the standard-error image can change in its last bits).
 // A record lands in the pixel its position lies in: the render loop's pixels are means of the
-// samples inside them, a box one pixel wide, and these are their twins.
+// samples inside them, a box one pixel wide, and these are their twins. The sums are a
+// SplatFilm's with that box (one pixel each).
 #pragma once
 
 #include "film/image_io.h"
+#include "film/splat_film.h"
 #include "math/rgb.h"
 #include "math/vector.h"
 
@@ -27,7 +29,9 @@ public:
 
     // One sample's total at pixel (x, y), inside the film. Thread-safe and lock-free.
     void AddSample(int x, int y, const Rgb& total);
-    long long Dropped() const { return dropped_.load(std::memory_order_relaxed); }
+    long long Dropped() const {
+        return dropped_.load(std::memory_order_relaxed) + sums_.DroppedSplats();
+    }
     void Drop() { dropped_.fetch_add(1, std::memory_order_relaxed); }
 
     // Adds sum / spp to every pixel of `image` and, where `standardError` is given, combines
@@ -36,12 +40,9 @@ public:
     void AddTo(Image& image, Image* standardError, int samplesPerPixel) const;
 
 private:
-    static constexpr int kFractionBits = 24;
-    static constexpr double kMaxValue = 65536.0;
-
     int width_, height_;
-    std::unique_ptr<std::atomic<int64_t>[]> sums_;   // RGB interleaved, row by row from the top
-    std::unique_ptr<std::atomic<double>[]> squares_; // the same layout
+    SplatFilm sums_;
+    std::unique_ptr<std::atomic<double>[]> squares_; // RGB interleaved, row by row from the top
     std::atomic<long long> dropped_{0};
 };
 
