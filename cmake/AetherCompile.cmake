@@ -37,8 +37,16 @@ function(aeth_add_library target)
     foreach(source IN LISTS ARG_SOURCES)
         get_filename_component(path "${source}" ABSOLUTE)
         get_filename_component(stem "${source}" NAME_WE)
+        # A module that defines an integrator also gets its plugin source, which the depfile
+        # names among the outputs; the module is read again when it changes.
+        set(outputs "${out}/${stem}.h" "${out}/${stem}.cpp")
+        file(STRINGS "${path}" integrators REGEX "^[ \t]*integrator[ \t]")
+        if(integrators)
+            list(APPEND outputs "${out}/${stem}.integrator.cpp")
+        endif()
+        set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${path}")
         add_custom_command(
-            OUTPUT "${out}/${stem}.h" "${out}/${stem}.cpp"
+            OUTPUT ${outputs}
             COMMAND ${compiler} compile "${path}" -o "${out}" ${options}
                     --depfile "${out}/${stem}.d"
             DEPENDS "${path}" ${compiler}

@@ -3,6 +3,7 @@ aether_add_library(aether_lower
         derivation.cpp
         exact_literal.cpp
         strategy_lowering.cpp
+        strategy_records.cpp
         strategy_calls.cpp
         runtime_strategies.cpp
         path_form.cpp

@@ -92,4 +92,9 @@ ExprPtr WithOperands(const ExprPtr& e, std::vector<ExprPtr> operands) {
     return copy;
 }
 
+std::string StrategyName(const Integrator& integrator, SlotStrategy s) {
+    return s.IsGenerated() ? integrator.vertexStrategies.at(static_cast<size_t>(s.generated)).name
+                           : RuntimeStrategyName(s.runtime);
+}
+
 } // namespace aether::lower::ir

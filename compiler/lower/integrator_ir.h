@@ -11,6 +11,8 @@
 #include "language/builtins.h"
 #include "lower/path_form.h"
 #include "lower/runtime_strategies.h"
+#include "lower/strategy_kernel.h"
+#include "symbolic/context.h"
 
 #include <cstdint>
 #include <memory>
@@ -117,9 +119,9 @@ struct Stmt {
     const Variable* variable = nullptr; // Declare, Assign, ForRange, ForEach, Combine, Append,
                                         // Sample, ArrayAppend
     AssignOp assignOp = AssignOp::Set;  // Assign
-    RuntimeStrategy strategy = RuntimeStrategy::SensorPosition; // Append
-    Heuristic heuristic = Heuristic::Balance;                   // Combine
-    std::shared_ptr<const StaticPairing> pairing;               // Combine, once paired
+    SlotStrategy strategy;              // Append
+    Heuristic heuristic = Heuristic::Balance;     // Combine
+    std::shared_ptr<const StaticPairing> pairing; // Combine, once paired
     // While, ForRange: whether each iteration checks for an interrupted render (bound-loops
     // clears it for ranges of a few iterations, which end soon anyway).
     bool checksInterrupt = true;
@@ -151,7 +153,15 @@ struct Integrator {
     std::vector<IntegratorParameter> parameters;
     std::vector<Function> functions;
     size_t entry = 0; // the index of `pixel`
+    // The vertex strategies written in the language that its paths append (numbered by
+    // SlotStrategy::generated), through the strategy passes, and the engine's context their
+    // expressions live in.
+    std::vector<StrategyKernel> vertexStrategies;
+    std::shared_ptr<symbolic::Context> symbols;
 };
+
+// The name of a slot's strategy as the source spells it.
+std::string StrategyName(const Integrator& integrator, SlotStrategy s);
 
 // Shorthands for building nodes: a new node, mutable until it is handed on as an ExprPtr.
 std::shared_ptr<Expr> MakeExpr(ExprKind kind, Type type, std::vector<ExprPtr> operands = {});

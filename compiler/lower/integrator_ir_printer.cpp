@@ -126,8 +126,8 @@ private:
             out << operand(0);
             break;
         case StmtKind::Append: {
-            out << "append " << LocalName(*s.variable) << " " << RuntimeStrategyName(s.strategy)
-                << "(";
+            out << "append " << LocalName(*s.variable) << " "
+                << StrategyName(integrator_, s.strategy) << "(";
             for (size_t i = 0; i < s.operands.size(); ++i) {
                 out << (i ? ", " : "") << operand(i);
             }
@@ -165,6 +165,15 @@ std::string Print(const Integrator& integrator) {
         out << (i ? ", " : "") << p.name << ": " << ToString(p.type) << " = " << p.defaultValue;
     }
     out << ")\n";
+    // The vertex strategies its paths append, derived: their densities' measure.
+    for (const StrategyKernel& k : integrator.vertexStrategies) {
+        out << "vertex strategy " << k.name << " (" << k.location << "): "
+            << (k.branches.front().form.density.measure == symbolic::Measure::SolidAngle
+                    ? "solid angle"
+                    : "area")
+            << " density, " << k.uniformCount << " uniform" << (k.uniformCount == 1 ? "" : "s")
+            << "\n";
+    }
     for (const Function& f : integrator.functions) {
         out << "fn " << f.name << "(";
         for (size_t i = 0; i < f.parameters.size(); ++i) {

@@ -1,4 +1,5 @@
 #include "lower/integrator_lowering_impl.h"
+#include "lower/strategy_derivation.h"
 
 #include <functional>
 
@@ -227,9 +228,15 @@ void Lowering::ExpressionStatement(const Expr& e, ir::Body& out, SourceRange whe
         const sema::Resolution* r = name ? semantics_.ResolutionOf(*name) : nullptr;
         const auto* ext =
             r && r->kind == sema::Resolution::Kind::Item ? r->item->As<ExternItem>() : nullptr;
+        if (r && r->kind == sema::Resolution::Kind::Item && r->item->As<StrategyItem>()) {
+            auto stmt = Make(ir::StmtKind::Append, where, {}, base->variable);
+            stmt->strategy = Appended(*name, *r, *call);
+            out.push_back(stmt);
+            return;
+        }
         if (!ext || !ext->isStrategy) {
-            throw Unsupported{call->range, "append takes a strategy the runtime implements (see "
-                                           "stdlib/path/strategies.aeth)"};
+            throw Unsupported{call->range, "append takes a strategy: a vertex strategy or one the "
+                                           "runtime implements (stdlib/path/strategies.aeth)"};
         }
         const std::optional<RuntimeStrategy> strategy = FindRuntimeStrategy(name->name);
         if (!strategy) {
@@ -244,6 +251,39 @@ void Lowering::ExpressionStatement(const Expr& e, ir::Body& out, SourceRange whe
         return;
     }
     out.push_back(Make(ir::StmtKind::Evaluate, where, {Lower(e)}));
+}
+
+// A strategy of the program that returns a Vertex: compiled with the integrator, numbered in
+// the order of first appends.
+SlotStrategy Lowering::Appended(const NameExpr& name, const sema::Resolution& r,
+                                const CallExpr& call) {
+    const auto& strategy = *r.item->As<StrategyItem>();
+    const auto* result =
+        strategy.signature.result ? strategy.signature.result->As<NamedType>() : nullptr;
+    if (!result || result->name.name != "Vertex") {
+        throw Unsupported{name.range, "'" + name.name
+                                          + "' is not a vertex strategy: a path appends strategies "
+                                            "that return a Vertex"};
+    }
+    for (const Parameter& p : strategy.signature.parameters) {
+        const auto* type = p.type->As<NamedType>();
+        if (!type || (type->name.name != "Path" && type->name.name != "Scene")) {
+            throw Unsupported{p.range, "a vertex strategy appended to a path takes its Path and "
+                                       "Scene only, for now: '"
+                                           + p.name.name + "' cannot be passed"};
+        }
+    }
+    if (call.arguments.size() > 1) {
+        throw Unsupported{call.arguments[1].value->range,
+                          "'" + name.name + "' takes no arguments besides its path and scene"};
+    }
+    for (size_t k = 0; k < appended_.size(); ++k) {
+        if (appended_[k].item == &strategy) {
+            return SlotStrategy::Generated(static_cast<int>(k));
+        }
+    }
+    appended_.push_back({&strategy, r.module});
+    return SlotStrategy::Generated(static_cast<int>(appended_.size() - 1));
 }
 
 void Lowering::For(const ForStmt& s, ir::Body& out) {
@@ -443,12 +483,29 @@ std::optional<ir::Integrator> LowerIntegrator(const sema::Program&,
                                            "module to render it");
         return std::nullopt;
     }
+    std::optional<ir::Integrator> integrator;
+    std::vector<Lowering::AppendedStrategy> appended;
     try {
-        return Lowering(semantics, module, *found.front()).Run();
+        Lowering lowering(semantics, module, *found.front());
+        integrator = lowering.Run();
+        appended = lowering.AppendedStrategies();
     } catch (const Unsupported& u) {
         diags.Report(u.kind, u.range, u.message);
         return std::nullopt;
     }
+    // The appended strategies through the strategy passes, for float code.
+    integrator->symbols = std::make_shared<symbolic::Context>();
+    SourceMap sources;
+    for (const Lowering::AppendedStrategy& a : appended) {
+        std::optional<StrategyKernel> kernel =
+            DeriveKernel(*a.item, *a.module, semantics, *integrator->symbols, sources, diags,
+                         symbolic::GuardTolerance::Float());
+        if (!kernel) {
+            return std::nullopt;
+        }
+        integrator->vertexStrategies.push_back(std::move(*kernel));
+    }
+    return integrator;
 }
 
 } // namespace aether::lower

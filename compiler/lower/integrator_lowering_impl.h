@@ -85,6 +85,19 @@ private:
     std::map<uint64_t, size_t> parameters_;           // integrator parameters
     std::map<const FunctionItem*, size_t> functions_; // lowered or being lowered
     std::vector<std::pair<const FunctionItem*, size_t>> pending_;
+
+public:
+    // The strategies written in the language that the integrator's paths append, in the order
+    // SlotStrategy::generated numbers them, with their defining modules.
+    struct AppendedStrategy {
+        const StrategyItem* item;
+        const sema::LoadedModule* module;
+    };
+    const std::vector<AppendedStrategy>& AppendedStrategies() const { return appended_; }
+
+private:
+    SlotStrategy Appended(const NameExpr& name, const sema::Resolution& r, const CallExpr& call);
+    std::vector<AppendedStrategy> appended_;
 };
 
 } // namespace aether::lower::integrator_lowering

@@ -7,7 +7,7 @@ namespace aether::lower {
 namespace {
 
 // Candidate form's strategy at slot base + t, none where it is the root's (read at run time).
-std::optional<RuntimeStrategy> StrategyAt(const PathForm& form, int64_t t) {
+std::optional<SlotStrategy> StrategyAt(const PathForm& form, int64_t t) {
     const int64_t own = t - form.length.offset;
     if (own < 0) {
         return std::nullopt;
@@ -68,8 +68,8 @@ std::optional<CandidatePairing> PairCandidates(const std::vector<PathForm>& form
             std::vector<SlotDifference> slots;
             for (int64_t t = std::min(forms[i].length.offset, forms[j].length.offset);
                  i != j && t < pairing.counts[i]; ++t) {
-                const std::optional<RuntimeStrategy> own = StrategyAt(forms[i], t);
-                const std::optional<RuntimeStrategy> other = StrategyAt(forms[j], t);
+                const std::optional<SlotStrategy> own = StrategyAt(forms[i], t);
+                const std::optional<SlotStrategy> other = StrategyAt(forms[j], t);
                 if (!own || !other || *own != *other) {
                     slots.push_back({t, other});
                 }

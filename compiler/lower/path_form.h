@@ -37,7 +37,7 @@ struct PathForm {
     std::string root;
     SlotIndex begin;
     SlotIndex length;
-    std::vector<RuntimeStrategy> suffix;
+    std::vector<SlotStrategy> suffix;
 };
 
 // A slot where two candidates' strategies may differ: slot base + offset of both, and the
@@ -45,7 +45,7 @@ struct PathForm {
 // other candidate).
 struct SlotDifference {
     int64_t offset;
-    std::optional<RuntimeStrategy> other;
+    std::optional<SlotStrategy> other;
 };
 
 // What the forms of combine's candidates tell about their weights: candidate i has

@@ -9,19 +9,19 @@ using namespace aether::lower;
 
 namespace {
 
-constexpr RuntimeStrategy kLens = RuntimeStrategy::SensorPosition;
-constexpr RuntimeStrategy kCamera = RuntimeStrategy::SensorDirection;
-constexpr RuntimeStrategy kBounce = RuntimeStrategy::BsdfBounce;
-constexpr RuntimeStrategy kEmitter = RuntimeStrategy::EmitterDirect;
+const SlotStrategy kLens = RuntimeStrategy::SensorPosition;
+const SlotStrategy kCamera = RuntimeStrategy::SensorDirection;
+const SlotStrategy kBounce = RuntimeStrategy::BsdfBounce;
+const SlotStrategy kEmitter = RuntimeStrategy::EmitterDirect;
 
-PathForm Known(std::vector<RuntimeStrategy> strategies) {
+PathForm Known(std::vector<SlotStrategy> strategies) {
     PathForm f;
     f.suffix = std::move(strategies);
     return f;
 }
 
 // Slots [0, n + end) of cam, then the given strategies.
-PathForm OfCam(int64_t end, std::vector<RuntimeStrategy> suffix = {}) {
+PathForm OfCam(int64_t end, std::vector<SlotStrategy> suffix = {}) {
     PathForm f;
     f.root = "cam";
     f.begin = {"", 0};
@@ -37,10 +37,10 @@ TEST_CASE("a slice of known strategies is known, clamped as Slice clamps", "[cod
     const std::optional<PathForm> prefix = SliceForm(cam, "cam", {"", 0}, {"", 2});
     REQUIRE(prefix);
     CHECK(prefix->root.empty());
-    CHECK(prefix->suffix == std::vector{kLens, kCamera});
+    CHECK(prefix->suffix == std::vector<SlotStrategy>{kLens, kCamera});
     const std::optional<PathForm> past = SliceForm(cam, "cam", {"", 2}, {"", 9});
     REQUIRE(past);
-    CHECK(past->suffix == std::vector{kBounce});
+    CHECK(past->suffix == std::vector<SlotStrategy>{kBounce});
     const std::optional<PathForm> reversed = SliceForm(cam, "cam", {"", 2}, {"", 1});
     REQUIRE(reversed);
     CHECK(reversed->suffix.empty());
@@ -129,5 +129,5 @@ TEST_CASE("candidates that cannot be lined up do not pair", "[codegen][path-form
     CHECK_FALSE(PairCandidates({OfCam(1), byM}));
     CHECK_FALSE(PairCandidates({Known({kLens, kCamera}), OfCam(1)}));
     CHECK_FALSE(PairCandidates({}));
-    CHECK_FALSE(PairCandidates({Known(std::vector<RuntimeStrategy>(kPathCapacity + 1, kBounce))}));
+    CHECK_FALSE(PairCandidates({Known(std::vector<SlotStrategy>(kPathCapacity + 1, kBounce))}));
 }

@@ -21,6 +21,9 @@ Expr Lowering::VisitCall(const CallExpr& e) {
         return Inline(e, *item->item, args);
     }
     if (const auto* member = e.callee->As<MemberExpr>()) {
+        if (const Record* record = RecordOf(Visit(*member->base))) {
+            return Tag(CallRecordMethod(e, *member, *record), e.range);
+        }
         return Tag(CallMethod(e, *member), e.range);
     }
     const auto* callee = e.callee->As<NameExpr>();
@@ -92,7 +95,7 @@ Expr Lowering::Choose(const CallExpr& e) {
 
 // The run's output with its uniforms renumbered to the dimensions it uses, in order.
 LoweredBranch Lowering::Branch(Expr output) {
-    LoweredBranch branch{choices_, warps_, output, {}, {}};
+    LoweredBranch branch{choices_, warps_, output, {}, {}, {}};
     symbolic::Replacements renumber;
     const std::uint64_t mask = output->uniformMask();
     for (int d = 0; d < 64; ++d) {
@@ -118,6 +121,12 @@ LoweredBranch Lowering::Branch(Expr output) {
         }
     }
     branch.output = symbolic::Substitute(output, renumber);
+    if (cast_) {
+        auto cast = std::make_shared<ConstantCall>(*cast_);
+        cast->origin = symbolic::Substitute(cast->origin, renumber);
+        cast->direction = symbolic::Substitute(cast->direction, renumber);
+        branch.cast = std::move(cast);
+    }
     if (accepted_) {
         if ((accepted_->uniformMask() & ~mask) != 0) {
             Fail(acceptedRange_, "this condition depends on a uniform the value does not, which "

@@ -184,9 +184,11 @@ std::optional<StrategyKernel> DeriveKernel(const frontend::StrategyItem& strateg
         kb.dimensions = branch.dimensions;
         kb.accepted = branch.accepted;
         kb.form = derived->forms[b];
+        kb.cast = branch.cast;
         k.branches.push_back(std::move(kb));
     }
     k.oneToOne = derived->oneToOne;
+    k.vertex = derived->lowered.vertex;
     return k;
 }
 

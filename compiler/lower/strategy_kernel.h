@@ -5,9 +5,12 @@
 // tree.
 #pragma once
 
+#include "lower/vertex_inputs.h"
 #include "symbolic/pdf.h"
 
 #include <map>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +42,7 @@ struct KernelBranch {
     std::vector<int> dimensions;
     symbolic::PdfForm form;
     symbolic::Expr accepted; // its require(...)s in the engine's uniforms; null without
+    std::shared_ptr<const ConstantCall> cast; // a vertex strategy's ray cast
 };
 
 struct StrategyKernel {
@@ -51,6 +55,7 @@ struct StrategyKernel {
     symbolic::Expr point;
     std::vector<KernelBranch> branches; // one, without choices, for most strategies
     bool oneToOne = false; // the choices' probability times the density at the sample is the pdf
+    std::optional<VertexInputs> vertex; // for a vertex strategy: what it reads of its path
 
     symbolic::Shape OutputShape() const { return point->shape(); }
 };

@@ -5,12 +5,15 @@
 #pragma once
 
 #include "frontend/ast.h"
+#include "lower/vertex_inputs.h"
 #include "sema/module_loader.h"
 #include "sema/semantics.h"
 #include "symbolic/context.h"
 #include "symbolic/expr.h"
 
 #include <map>
+#include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -60,6 +63,9 @@ struct LoweredBranch {
     std::vector<int> dimensions;
     // The conjunction of the branch's require(condition)s, in the same uniforms; null without.
     symbolic::Expr accepted;
+    // A vertex strategy's ray cast, whose record's point_from_ray is the output (null for
+    // other strategies).
+    std::shared_ptr<const ConstantCall> cast;
 };
 
 // The probability of a branch's choices: the product of w_outcome / sum(w) over them (0 for a
@@ -75,6 +81,9 @@ struct LoweredStrategy {
     // The parameters that are tables, by name, with their dimension (1 or 2). In `parameters`
     // they are scalar placeholders that no expression uses.
     std::map<std::string, int> tables;
+    // Set for a vertex strategy: its value is a Vertex (the position in the map), found by a ray
+    // cast on every branch.
+    std::optional<VertexInputs> vertex;
 
     bool HasChoices() const { return branches.size() > 1 || !branches.front().choices.empty(); }
     // The continuous map of a strategy without choices, in its own dimensions u0, u1, ...

@@ -50,6 +50,10 @@ public:
         LoweredStrategy result;
         Scope scope;
         for (const Parameter& p : s.signature.parameters) {
+            if (Expr marker = RuntimeParameter(p)) {
+                scope[p.name.name] = marker;
+                continue;
+            }
             Expr e = ParameterExpr(p);
             scope[p.name.name] = e;
             result.parameters.push_back(e);
@@ -59,8 +63,11 @@ public:
             choices_.clear();
             warps_.clear();
             accepted_ = Expr();
+            casts_.clear();
+            castOutput_ = Expr();
+            cast_.reset();
             scopes_.assign(1, scope);
-            const Expr output = LowerBody(*s.body, s.name.range);
+            const Expr output = VertexOutput(s, LowerBody(*s.body, s.name.range));
             result.uniformCount = std::max(result.uniformCount, nextUniform_);
             result.branches.push_back(Branch(output));
             if (result.branches.size() > kMaxBranches) {
@@ -83,6 +90,25 @@ public:
         }
         scopes_.clear();
         result.tables = tables_;
+        result.vertex = vertex_;
+        // What a vertex strategy reads of its path and its casts' records are parameters of
+        // its map like the declared ones, after them.
+        const auto add = [&](const std::vector<RecordField>& fields) {
+            for (const RecordField& f : fields) {
+                if (std::find(result.parameters.begin(), result.parameters.end(), f.parameter)
+                    == result.parameters.end()) {
+                    result.parameters.push_back(f.parameter);
+                }
+            }
+        };
+        if (vertex_) {
+            add(vertex_->back);
+        }
+        for (const LoweredBranch& b : result.branches) {
+            if (b.cast) {
+                add(b.cast->fields);
+            }
+        }
         return result;
     }
 
@@ -200,10 +226,7 @@ public:
         Fail(e.range, "unsupported operator");
     }
 
-    Expr VisitConstant(const ConstantExpr& e) {
-        Fail(e.range, "locally constant external calls (ray casts) are not lowered to the "
-                      "symbolic engine yet");
-    }
+    Expr VisitConstant(const ConstantExpr& e);
 
     Expr VisitCall(const CallExpr& e);
 
@@ -215,6 +238,9 @@ public:
             }
         }
         Expr base = Visit(*e.base);
+        if (const Record* record = RecordOf(base)) {
+            return Tag(Field(*record, e.member), e.range);
+        }
         static const std::string kComponents = "xyzw";
         const size_t i = kComponents.find(e.member.name);
         if (base->shape().IsVector() && e.member.name.size() == 1 && i != std::string::npos
@@ -327,7 +353,9 @@ private:
                     Fail(let->range,
                          "taking tuples apart is not lowered to the symbolic engine yet");
                 }
+                binding_ = let->binding.name->name;
                 scopes_.back()[let->binding.name->name] = Visit(*let->value);
+                binding_.clear();
             } else if (const auto* require = RequireCall(*s)) {
                 const Expr condition = Visit(*require->arguments.front().value);
                 accepted_ = accepted_ ? symbolic::And(accepted_, condition) : condition;
@@ -375,6 +403,24 @@ private:
         return args;
     }
 
+    // ---- vertex strategies (strategy_records.cpp): the path, the scene, vertices and ray
+    // casts' records are markers, parameters no source name can spell, whose fields are the
+    // engine's parameters.
+    struct Record {
+        enum class Kind { Path, Scene, Vertex, Hit } kind;
+        std::string name;                   // the parameters' prefix: "path.back()", "hit"
+        std::shared_ptr<ConstantCall> cast; // Hit: the ray cast
+    };
+    Expr RuntimeParameter(const Parameter& p);
+    const Record* RecordOf(Expr e) const;
+    Expr Marker(Record record);
+    Expr Field(const Record& record, const Identifier& member);
+    Expr FieldParameter(const Record& record, const std::string& field, Shape shape,
+                        bool orthonormal);
+    Expr CallRecordMethod(const CallExpr& e, const MemberExpr& callee, const Record& record);
+    // The strategy's value: for a vertex strategy, its ray cast's point_from_ray.
+    Expr VertexOutput(const StrategyItem& s, Expr output);
+
     Expr CallBuiltin(const CallExpr& e, const std::string& name, const std::vector<Expr>& a);
     Expr Choose(const CallExpr& e);
     LoweredBranch Branch(Expr output);
@@ -388,12 +434,18 @@ private:
     std::vector<Scope> scopes_;
     int nextUniform_ = 0;
     int inlineDepth_ = 0;
-    std::vector<int> plan_;               // outcomes this run takes, by choice in order
-    std::vector<DiscreteChoice> choices_; // the choices this run has met
-    std::vector<TableWarp> warps_;        // the tables this run has sampled
-    Expr accepted_;                       // this run's require(...)s, conjoined
-    SourceRange acceptedRange_;           // the last of them
-    std::map<std::string, int> tables_;   // the strategy's table parameters
+    std::vector<int> plan_;                           // outcomes this run takes, by choice in order
+    std::vector<DiscreteChoice> choices_;             // the choices this run has met
+    std::vector<TableWarp> warps_;                    // the tables this run has sampled
+    Expr accepted_;                                   // this run's require(...)s, conjoined
+    SourceRange acceptedRange_;                       // the last of them
+    std::map<std::string, int> tables_;               // the strategy's table parameters
+    std::map<const symbolic::Node*, Record> records_; // by marker
+    std::optional<VertexInputs> vertex_;              // what a vertex strategy reads of its path
+    std::vector<std::shared_ptr<ConstantCall>> casts_; // this run's ray casts
+    Expr castOutput_;                                  // this run's point_from_ray, and its cast
+    std::shared_ptr<const ConstantCall> cast_;
+    std::string binding_; // the let being lowered, which names a record
 };
 
 } // namespace aether::lower::strategy_lowering

@@ -1,9 +1,11 @@
 #include "sema/builtin_calls.h"
 
 #include "language/builtins.h"
+#include "language/runtime_interface.h"
 
 #include <algorithm>
 #include <array>
+#include <optional>
 
 namespace aether::sema {
 
@@ -21,6 +23,46 @@ CallTyping NoOverload(std::string_view name, const std::vector<const Type*>& arg
                       std::string_view expected) {
     return {nullptr, "no overload of '" + std::string(name) + "' takes " + Signature("", args)
                          + "; expected " + std::string(expected)};
+}
+
+// The runtime types whose members runtime_interface.def lists.
+std::optional<language::InterfaceType> InterfaceOf(const Type* t) {
+    if (!t->Is(TypeKind::Runtime)) {
+        return std::nullopt;
+    }
+    switch (t->runtime) {
+    case RuntimeKind::Vertex:
+        return language::InterfaceType::Vertex;
+    case RuntimeKind::Hit:
+        return language::InterfaceType::Hit;
+    case RuntimeKind::Scene:
+        return language::InterfaceType::Scene;
+    default:
+        return std::nullopt;
+    }
+}
+
+const Type* TypeOf(language::InterfaceType t, TypeTable& types) {
+    using language::InterfaceType;
+    switch (t) {
+    case InterfaceType::Float:
+        return types.Float();
+    case InterfaceType::Int:
+        return types.Int();
+    case InterfaceType::Bool:
+        return types.Bool();
+    case InterfaceType::Vec3:
+        return types.Vector(3);
+    case InterfaceType::Frame:
+        return types.Runtime(RuntimeKind::Frame);
+    case InterfaceType::Vertex:
+        return types.Runtime(RuntimeKind::Vertex);
+    case InterfaceType::Hit:
+        return types.Runtime(RuntimeKind::Hit);
+    case InterfaceType::Scene:
+        return types.Runtime(RuntimeKind::Scene);
+    }
+    return types.Error();
 }
 
 bool AnyOpaque(const std::vector<const Type*>& args) {
@@ -363,11 +405,15 @@ CallTyping TypeMethodCall(const Type* base, std::string_view member,
         && (member == "to_world" || member == "to_local")) {
         return expect({types.Vector(3)}, types.Vector(3));
     }
-    // Vertices, the scene and hit records: their interface is the runtime's (Unknown).
-    if (base->Is(TypeKind::Runtime)
-        && (base->runtime == RuntimeKind::Vertex || base->runtime == RuntimeKind::Scene
-            || base->runtime == RuntimeKind::Triangle)) {
-        return {types.Unknown(), ""};
+    // Vertices, the scene and hit records: the runtime's interface (runtime_interface.def).
+    if (const auto owner = InterfaceOf(base)) {
+        if (const language::RuntimeMethod* m = language::FindRuntimeMethod(*owner, member)) {
+            std::vector<const Type*> params;
+            for (const language::InterfaceType p : m->parameters) {
+                params.push_back(TypeOf(p, types));
+            }
+            return expect(params, TypeOf(m->result, types));
+        }
     }
     return {nullptr, ""};
 }
@@ -390,12 +436,12 @@ const Type* TypeField(const Type* base, std::string_view member, TypeTable& type
             return member == "weight" ? types.Float()
                    : member == "path" ? types.Runtime(RuntimeKind::Path)
                                       : nullptr;
-        case RuntimeKind::Vertex:
-        case RuntimeKind::Scene:
-        case RuntimeKind::Triangle:
-            return types.Unknown();
         default:
-            return nullptr;
+            break;
+        }
+        if (const auto owner = InterfaceOf(base)) {
+            const language::RuntimeField* f = language::FindRuntimeField(*owner, member);
+            return f ? TypeOf(f->type, types) : nullptr;
         }
     }
     return nullptr;

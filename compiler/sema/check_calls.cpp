@@ -1,4 +1,5 @@
 // Calls (of items, built-ins, methods and callable values) and member access.
+#include "language/runtime_interface.h"
 #include "sema/body_checker_impl.h"
 
 #include <algorithm>
@@ -95,7 +96,11 @@ const Type* BodyChecker::VisitCall(const CallExpr& e) {
         // A method of a built-in type.
         const Type* base = Visit(*member->base);
         if (base == types_.Runtime(RuntimeKind::Scene)) {
-            CheckOpaqueCall(e, "'Scene." + member->member.name + "'");
+            const language::RuntimeMethod* m =
+                language::FindRuntimeMethod(language::InterfaceType::Scene, member->member.name);
+            if (m && m->lowering == language::MethodLowering::Constant) {
+                CheckOpaqueCall(e, "'Scene." + member->member.name + "'");
+            }
         }
         const CallArguments args = CheckArguments(e);
         if (base->IsOpaque()) {

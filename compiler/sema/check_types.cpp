@@ -57,9 +57,9 @@ const Signature* BodyChecker::SignatureOf(const Item& item) {
 const Type* BodyChecker::BuiltinType(const std::string& name) {
     static const std::map<std::string, int> kVectors = {{"vec2", 2}, {"vec3", 3}, {"vec4", 4}};
     static const std::map<std::string, RuntimeKind> kRuntime = {
-        {"Frame", RuntimeKind::Frame},       {"Vertex", RuntimeKind::Vertex},
-        {"Path", RuntimeKind::Path},         {"Scene", RuntimeKind::Scene},
-        {"Triangle", RuntimeKind::Triangle}, {"Table1D", RuntimeKind::Table1D},
+        {"Frame", RuntimeKind::Frame},    {"Vertex", RuntimeKind::Vertex},
+        {"Path", RuntimeKind::Path},      {"Scene", RuntimeKind::Scene},
+        {"Hit", RuntimeKind::Hit},        {"Table1D", RuntimeKind::Table1D},
         {"Table2D", RuntimeKind::Table2D}};
     if (name == "bool") {
         return types_.Bool();

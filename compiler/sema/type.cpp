@@ -16,8 +16,8 @@ const char* RuntimeName(RuntimeKind k) {
         return "Path";
     case RuntimeKind::Scene:
         return "Scene";
-    case RuntimeKind::Triangle:
-        return "Triangle";
+    case RuntimeKind::Hit:
+        return "Hit";
     case RuntimeKind::Film:
         return "Film";
     case RuntimeKind::Candidate:

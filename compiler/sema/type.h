@@ -29,7 +29,7 @@ enum class TypeKind : uint8_t {
     Vector, // vec2, vec3, vec4
     Mat3,
     Rgb,
-    Runtime, // Frame, Vertex, Path, Scene, Triangle, Film, Candidate, Table1D, Table2D
+    Runtime, // Frame, Vertex, Path, Scene, Hit, Film, Candidate, Table1D, Table2D
     Struct,
     Array,
     Tuple,
@@ -42,7 +42,7 @@ enum class RuntimeKind : uint8_t {
     Vertex,
     Path,
     Scene,
-    Triangle,
+    Hit, // the record of what a ray reached (Scene.intersect)
     Film,
     Candidate,
     Table1D, // a piecewise-constant density on [0, 1) from the runtime (lights by power)

@@ -179,12 +179,7 @@ Result<Expr> JacobianFactor(Expr output) {
     return SimplifyFully(Pow(SimplifyFully(root), Rational(-1)));
 }
 
-// The parts of o + (P / dot(d, n)) d, when the output has that form.
-struct PlaneHit {
-    Expr origin;
-    Expr normal;
-    Expr direction;
-};
+} // namespace
 
 std::optional<PlaneHit> MatchPlaneHit(Expr output) {
     if (!output->Is(NodeKind::Add) || output->arity() != 2 || !output->shape().IsVector()) {
@@ -223,6 +218,8 @@ std::optional<PlaneHit> MatchPlaneHit(Expr output) {
     }
     return PlaneHit{origin, *normal, d};
 }
+
+namespace {
 
 // -c + 2 (c.h) h: the mirror image of c about a unit half vector h.
 struct Reflection {

@@ -10,6 +10,8 @@
 #include "symbolic/error.h"
 #include "symbolic/expr.h"
 
+#include <optional>
+
 namespace aether::symbolic {
 
 enum class Measure { Length, Area, Volume, SolidAngle };
@@ -27,5 +29,14 @@ struct Density {
 
 // `point` is the parameter that stands for the query point (the shape of `output`).
 Result<Density> DeriveDensity(Expr output, Expr point);
+
+// The parts of a ray's hit on a locally constant plane, o + (P / dot(d, n)) d with o, P and n
+// constant and d a unit direction of the uniforms, when `output` has that form.
+struct PlaneHit {
+    Expr origin;
+    Expr normal;
+    Expr direction;
+};
+std::optional<PlaneHit> MatchPlaneHit(Expr output);
 
 } // namespace aether::symbolic

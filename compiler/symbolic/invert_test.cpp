@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <random>
 
@@ -22,6 +23,9 @@ namespace {
 struct RoundTrip {
     int validPreimages = 1; // how many preimages every point has (2 for a two-to-one map)
     double uLo = 0.0;       // uniforms drawn from [uLo, 1 - uLo]
+    // Whether the sample at the bindings' uniforms is a point of the density's support (all
+    // are where this is empty); one that is not has no valid preimage and density 0.
+    std::function<bool(const Bindings&)> inSupport;
 };
 
 // Checks the round trip at 1000 random samples. Tolerances: the solved u reproduce the sample
@@ -62,8 +66,17 @@ void CheckRoundTrip(Expr output, Expr point, Bindings b, const RoundTrip& expect
             }
             found |= same;
         }
-        const double expected = expect.validPreimages * EvaluateScalar(pdf->density.atSample, b);
         const double actual = EvaluateScalar(pdf->pdf, b);
+        if (expect.inSupport && !expect.inSupport(b)) {
+            if ((valid != 0 || actual != 0) && failures++ < 3) {
+                INFO("u = " << b.uniforms[0] << ", " << (n > 1 ? b.uniforms[1] : 0.0)
+                            << " is off the support: valid preimages " << valid << ", pdf "
+                            << actual);
+                CHECK(false);
+            }
+            continue;
+        }
+        const double expected = expect.validPreimages * EvaluateScalar(pdf->density.atSample, b);
         const bool ok = found && valid == expect.validPreimages
                         && std::fabs(actual - expected) <= 1e-6 * std::fabs(expected);
         if (!ok && failures++ < 3) {
@@ -182,7 +195,14 @@ TEST_CASE("inverting a ray-plane hit: direction = normalize(x - o)", "[symbolic]
     b.parameters["q"] = Value::Vector({0.4, -0.2, 2.0});
     b.parameters["n"] = Value::Vector({0.3, -0.2, 2.0});
     b.parameters["F"] = Frame();
-    CheckRoundTrip(hit, ctx.Parameter("x", Shape::Vector(3)), b, {},
+    // A ray goes forward: where the direction meets the plane behind the origin (t < 0), the
+    // point is the hit of no ray from o, and the guard, which checks the direction towards
+    // the point, rejects both candidates.
+    RoundTrip forward;
+    forward.inSupport = [t = Dot(q - o, n) / Dot(d, n)](const Bindings& at) {
+        return EvaluateScalar(t, at) > 0;
+    };
+    CheckRoundTrip(hit, ctx.Parameter("x", Shape::Vector(3)), b, forward,
                    {"scaled-unit-vector", "linear-vector", "polar-pair"});
 }
 
@@ -214,7 +234,7 @@ TEST_CASE("a quadratic has both roots as preimages", "[symbolic][invert]") {
     Expr u = ctx.Uniform(0);
     Expr out = 4 * (u - ctx.Literal(1, 2)) * (u - ctx.Literal(1, 2)) + u * 0;
     Expr x = ctx.Parameter("x");
-    CheckRoundTrip(out, x, {}, {2, 0.0}, {"single-unknown"});
+    CheckRoundTrip(out, x, {}, {2, 0.0, {}}, {"single-unknown"});
     // Against the analytic density: P(X <= x) = sqrt(x), so pdf(x) = 1 / (2 sqrt(x)).
     Result<PdfForm> pdf = DerivePdf(out, x);
     CHECK(EvaluateScalar(pdf->pdf, {{}, {{"x", Value::Scalar(0.36)}}}) == Approx(1 / 1.2));
@@ -307,7 +327,7 @@ TEST_CASE("piecewise outputs are inverted branch by branch", "[symbolic][invert]
     // The tent map: two-to-one onto [0, 1], density 1/2 on each branch.
     Expr tent = Select(Lt(u, ctx.Literal(1, 2)), 2 * u, 2 - 2 * u);
     Expr x = ctx.Parameter("x");
-    CheckRoundTrip(tent, x, {}, {2, 0.0}, {"piecewise", "single-unknown"});
+    CheckRoundTrip(tent, x, {}, {2, 0.0, {}}, {"piecewise", "single-unknown"});
     Result<PdfForm> pdf = DerivePdf(tent, x);
     CHECK(EvaluateScalar(pdf->pdf, {{}, {{"x", Value::Scalar(0.3)}}}) == Approx(1.0));
     CHECK(EvaluateScalar(pdf->pdf, {{}, {{"x", Value::Scalar(1.3)}}}) == 0.0);

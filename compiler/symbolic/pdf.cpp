@@ -280,6 +280,16 @@ private:
 
 Expr ForwardGuard(Expr output, Expr point, const Preimage& preimage,
                   const GuardTolerance& tolerance, bool sole) {
+    // A ray's hit on a plane is the point its direction reaches: the round trip is checked on
+    // the direction towards the point, where the tolerance means what it means for directions.
+    // On the point itself it would scale with the distance over the cosine at the plane, which
+    // in float rejects true preimages of grazing hits; and the preimage -d, which reaches the
+    // same point backwards (t < 0), fails it.
+    if (const std::optional<PlaneHit> hit = MatchPlaneHit(output)) {
+        const Expr r = point - hit->origin;
+        return ForwardGuard(hit->direction, r * Pow(Dot(r, r), Rational(-1, 2)), preimage,
+                            tolerance, sole);
+    }
     Context& ctx = output->context();
     Expr zero = ctx.Literal(0);
     Expr one = ctx.Literal(1);

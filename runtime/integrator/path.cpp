@@ -334,8 +334,9 @@ inline bool Path::SampleSlot(int i, PathNode& node) {
         return SampleBsdfBounce(i, node);
     case StrategyId::EmitterDirect:
         return SampleEmitterDirect(i, node);
+    default:
+        return SampleGenerated(i, node);
     }
-    return false;
 }
 
 bool Path::SampleSensorPosition(int i, PathNode& node) {
@@ -427,15 +428,19 @@ float Path::BounceDensity(int i, const Vertex& target) const {
                              RouletteProbability(i, before), jacobian);
 }
 
+// The node of slot i - 1 where the strategies after the camera extend the path from it: a
+// vertex that scatters (its BSDF gives the throughput), from the third slot on.
+const PathNode* Path::ScatteringPredecessor(int i, const PathNode& node) {
+    return i >= 2 && Connectable(node.previous->vertex) ? node.previous : nullptr;
+}
+
 bool Path::SampleBsdfBounce(int i, PathNode& node) {
-    if (i < 2) {
+    const PathNode* scatterer = ScatteringPredecessor(i, node);
+    if (!scatterer) {
         return false;
     }
-    const PathNode& before = *node.previous; // the node of slot i - 1
+    const PathNode& before = *scatterer; // the node of slot i - 1
     const Vertex& v = before.vertex;
-    if (!Connectable(v)) {
-        return false;
-    }
     const float q = RouletteProbability(i, before);
     if (q < 1 && !(context_->sampler->Get1D() < q)) {
         return false;
@@ -485,14 +490,12 @@ bool Path::SampleBsdfBounce(int i, PathNode& node) {
 }
 
 bool Path::SampleEmitterDirect(int i, PathNode& node) {
-    if (i < 2) {
+    const PathNode* scatterer = ScatteringPredecessor(i, node);
+    if (!scatterer) {
         return false;
     }
-    const PathNode& before = *node.previous; // the node of slot i - 1
+    const PathNode& before = *scatterer; // the node of slot i - 1
     const Vertex& v = before.vertex;
-    if (!Connectable(v)) {
-        return false;
-    }
     const RenderScene& scene = *context_->scene;
     float pmf = 0;
     const std::optional<int> entry = scene.emitterTable.Sample(context_->sampler->Get1D(), &pmf);
@@ -584,6 +587,46 @@ bool Path::SampleEmitterDirect(int i, PathNode& node) {
     return true;
 }
 
+// A strategy of the language extends a path from a vertex that scatters (the throughput needs
+// its BSDF). Its vertex is where its ray cast ends (the compiler accepts no other), so it is
+// visible from the one before: no shadow ray.
+bool Path::SampleGenerated(int i, PathNode& node) {
+    const PathNode* scatterer = ScatteringPredecessor(i, node);
+    if (!scatterer) {
+        return false;
+    }
+    const PathNode& before = *scatterer; // the node of slot i - 1
+    const Vertex& v = before.vertex;
+    float pdf = 0;
+    if (!Generated(node.strategy).sample({context_, &v}, &node.vertex, &pdf) || !(pdf > 0)) {
+        return false;
+    }
+    float jacobian = 0;
+    const Vec3f w = Towards(v, node.vertex, &jacobian);
+    if (!(jacobian > 0)) {
+        return false;
+    }
+    node.wo = -w; // Backwards(v, next)
+    node.pdf = pdf;
+    // f |cos θ| |cos θ'| / d² over the density per unit area.
+    BsdfScratch scratch;
+    const Vec3f wi = v.shading.ToLocal(w);
+    node.beta = before.beta * BsdfAt(v, scratch).Eval(WoLocal(before, i - 1), wi)
+                * (std::abs(wi.z) * jacobian / pdf);
+    node.contribution = Contributed(*context_->scene, node.vertex, node.beta, node.wo);
+    return true;
+}
+
+bool IntersectScene(const VertexSampling& s, Vec3f o, Vec3f d, Vertex* hit) {
+    const bool fromBack = s.back && o == s.back->p;
+    const Ray ray{fromBack ? OffsetRayOrigin(o, PointError(o), s.back->ng, d) : o, d};
+    if (!s.context->scene->raycaster.Intersect(ray, hit, &hit->p)) {
+        return false;
+    }
+    hit->kind = Vertex::Kind::Surface;
+    return true;
+}
+
 float Path::PendingPdf(const PathNode& node) const {
     // SampleBsdfBounce's expression, from the same values: the previous node's BSDF and wo,
     // the direction towards this vertex (-wo, bit for bit), q and the Jacobian it kept.
@@ -646,8 +689,14 @@ float Path::DensityAt(StrategyId strategy, int i) const {
         }
         return table.AreaDensity(target.shape, target.primitive);
     }
+    default:
+        // As SampleGenerated: after a vertex that scatters, a point on a shape.
+        if (i < 2 || !Connectable(VertexAt(i - 1)) || target.kind != Vertex::Kind::Surface
+            || target.shape < 0) {
+            return 0;
+        }
+        return Generated(strategy).pdf({context_, &VertexAt(i - 1)}, target);
     }
-    return 0;
 }
 
 } // namespace aether::rt

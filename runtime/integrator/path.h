@@ -16,6 +16,7 @@
 #include "film/record_film.h"
 #include "integrator/render_scene.h"
 #include "integrator/vertex.h"
+#include "integrator/vertex_strategy.h"
 #include "math/rgb.h"
 #include "sampler/sampler.h"
 
@@ -37,7 +38,14 @@ enum class StrategyId : uint8_t {
     BsdfBounce,      // a direction from the BSDF at the last vertex (with Russian roulette), to its
                      // first hit
     EmitterDirect,   // a point on an emitter chosen by power, for the last vertex to connect to
+    // GeneratedStrategy(k) and after: the integrator's vertex strategies written in the
+    // language (PathContext::strategies).
 };
+
+inline constexpr int kFirstGeneratedStrategy = 4;
+constexpr StrategyId GeneratedStrategy(int k) {
+    return static_cast<StrategyId>(kFirstGeneratedStrategy + k);
+}
 
 // Storage that constructing its owner leaves untouched: a path's 64 slots, or an arena's
 // nodes, would otherwise be initialized on every Path(), Slice() and pixel sample.
@@ -140,6 +148,8 @@ struct PathContext {
     SampleRecords* records = nullptr; // this sample's film.record calls
     // Russian roulette starts at this many segments (Mitsuba's rr_depth).
     int rouletteDepth = 5;
+    // The integrator's vertex strategies written in the language, by GeneratedStrategy index.
+    const VertexStrategy* strategies = nullptr;
 
     // film.record(p, value): a contribution to the pixel that film position p lies in.
     void Record(Vec2f p, const Rgb& value) const {
@@ -296,6 +306,11 @@ private:
     bool SampleSensorDirection(int i, PathNode& node);
     bool SampleBsdfBounce(int i, PathNode& node);
     bool SampleEmitterDirect(int i, PathNode& node);
+    bool SampleGenerated(int i, PathNode& node);
+    static const PathNode* ScatteringPredecessor(int i, const PathNode& node);
+    const VertexStrategy& Generated(StrategyId id) const {
+        return context_->strategies[static_cast<int>(id) - kFirstGeneratedStrategy];
+    }
     // The vertex the ray from vertex `from` in direction `w` reaches, if any.
     bool Trace(int from, Vec3f w, Vertex* v) const;
     // Slot i's probability of going on, from the node of slot i - 1.

@@ -237,7 +237,64 @@ int ForEachEndedPath(int count, F&& f) {
     return ended;
 }
 
+// A stand-in for a vertex strategy the compiler generates (runtime/integrator/vertex_strategy.h):
+// a cosine-weighted direction about the shading normal (Malley's method), to the surface it
+// reaches, with the density per unit area of CosineAreaDensity.
+bool SampleCosineVertex(const VertexSampling& s, Vertex* v, float* pdf) {
+    const Vec2f u = s.context->sampler->Get2D();
+    const float r = std::sqrt(u.x), phi = 2 * kPi * u.y;
+    const Vec3f local{r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0f, 1 - u.x))};
+    const Vec3f w = s.back->shading.ToWorld(local);
+    if (!IntersectScene(s, s.back->p, w, v)) {
+        return false;
+    }
+    *pdf = CosineAreaDensity(*s.back, *v);
+    return true;
+}
+
+float CosineVertexPdf(const VertexSampling& s, const Vertex& v) {
+    return Dot(v.p - s.back->p, s.back->shading.n) > 0 ? CosineAreaDensity(*s.back, v) : 0.0f;
+}
+
+const VertexStrategy kCosineVertex[] = {{"cosine_vertex", SampleCosineVertex, CosineVertexPdf}};
+
 } // namespace
+
+// A slot of a strategy written in the language: its density is the one its Sample reports and
+// its Pdf evaluates, and the path's throughput is the BSDF's f |cos θ| |cos θ'| / d² over that
+// density per unit area: with cosine sampling of a diffuse albedo of 0.7, 0.7 per bounce, so a
+// path that ends on the light's front (radiance 10) contributes 10 · 0.7^(bounces - 1).
+TEST_CASE("a vertex strategy of the language extends paths with its density and the throughput",
+          "[integrator][path]") {
+    Setup s(Box("0.7"), 64);
+    s.context.strategies = kCosineVertex;
+    int lit = 0, compared = 0;
+    for (int k = 0; k < 2000; ++k) {
+        s.Start(k);
+        Path cam(s.context);
+        cam.Append(StrategyId::SensorPosition);
+        cam.Append(StrategyId::SensorDirection, s.x, s.y);
+        for (int b = 0; b < 4; ++b) {
+            cam.Append(GeneratedStrategy(0));
+        }
+        cam.Sample();
+        REQUIRE(cam.Complete()); // a closed box: every ray reaches a wall
+        for (int64_t i = 2; i < cam.Size(); ++i) {
+            REQUIRE(cam.Strategy(i) == GeneratedStrategy(0));
+            const float expected = CosineAreaDensity(cam[i - 1], cam[i]);
+            CHECK(cam.SlotPdf(i) == Approx(expected).epsilon(1e-4));
+            CHECK(cam.StrategyPdf(GeneratedStrategy(0), i) == Approx(expected).epsilon(1e-4));
+            ++compared;
+            const Rgb c = cam.Slice(0, i + 1).Contribution();
+            if (!c.IsBlack()) {
+                ++lit;
+                CHECK(c.r == Approx(10 * std::pow(0.7f, float(i - 1))).epsilon(1e-4));
+            }
+        }
+    }
+    CHECK(compared == 2000 * 4);
+    CHECK(lit > 50);
+}
 
 TEST_CASE("a camera path's memoized densities are its strategies' densities",
           "[integrator][path]") {

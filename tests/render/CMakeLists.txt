@@ -31,6 +31,10 @@ aether_image_test(cornell-box.path-record path_record ${aether_cornell}
 # Embree's fast traversal, which Mitsuba renders with, against the same reference.
 aether_image_test(cornell-box.path.fast-traversal path ${aether_cornell}
     --reference cornell-box --resolution 128x128 --max-depth 8 --spp 512 --fast-traversal)
+# A bounce written in the language (uniform on the hemisphere), its density derived by the
+# compiler: the same reference.
+aether_image_test(cornell-box.path-uniform path_uniform ${aether_cornell}
+    --reference cornell-box --resolution 128x128 --max-depth 8 --spp 512)
 aether_image_test(cornell-box.direct direct ${aether_cornell}
     --reference cornell-box-direct --resolution 128x128)
 aether_image_test(veach-mis.path path ${aether_scenes}/veach-mis.xml
@@ -50,6 +54,8 @@ aether_image_test(furnace.path.depth-64 path ${aether_scenes}/furnace.xml --furn
     --max-depth 64 --spp 256)
 aether_image_test(furnace.path.depth-1000 path ${aether_scenes}/furnace.xml --furnace 1
     --max-depth 1000 --spp 256)
+aether_image_test(furnace.path-uniform path_uniform ${aether_scenes}/furnace.xml --furnace 1
+    --max-depth -1 --spp 256)
 aether_image_test(furnace.direct direct ${aether_scenes}/furnace.xml --furnace 0.75 --spp 256)
 # The path tracer limited to one bounce and the direct-lighting integrator estimate the same.
 aether_image_test(direct-agrees-with-path path ${aether_cornell} --against

@@ -67,3 +67,7 @@ aether_stats_generated(choice generated_choice_test.cpp ${CMAKE_CURRENT_SOURCE_D
 # The environment-map strategy and a strategy through a 1D table, through the runtime's tables.
 aether_stats_generated(table generated_table_test.cpp
     ${PROJECT_SOURCE_DIR}/stdlib/sampling/environment.aeth ${CMAKE_CURRENT_SOURCE_DIR}/tables.aeth)
+# A vertex strategy written in the language (examples/integrators/path_uniform.aeth), with its
+# ray cast's record held fixed.
+aether_stats_generated(vertex generated_vertex_test.cpp
+    ${PROJECT_SOURCE_DIR}/examples/integrators/path_uniform.aeth)

@@ -13,7 +13,18 @@ namespace aether::codegen::cpp::detail {
 using symbolic::Expr;
 using symbolic::Shape;
 
-std::string CppName(const std::string& name) {
+std::string CppName(const std::string& source) {
+    // A record's field ("path.back().frame", "hit.ng") joins its words by '_'.
+    std::string name;
+    bool separate = false;
+    for (const char c : source) {
+        if (std::isalnum(static_cast<unsigned char>(c)) || c == '_') {
+            name += separate && !name.empty() ? std::string("_") + c : std::string(1, c);
+            separate = false;
+        } else {
+            separate = true;
+        }
+    }
     static const std::set<std::string> reserved = {
         // Names of the generated code.
         "u",        "n",        "value",   "Float", "Vec2",        "Vec3", "Vec4",

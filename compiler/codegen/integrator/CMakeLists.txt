@@ -5,4 +5,5 @@ aether_add_library(aether_codegen_integrator
         integrator_emitter.cpp
         combine_emitter.cpp
         plugin_emitter.cpp
+        vertex_strategy_emitter.cpp
     DEPENDS aether_language aether_lower aether_codegen_cpp)

@@ -58,7 +58,10 @@ private:
 };
 
 // Shared spellings.
-std::string StrategyEnumerator(lower::RuntimeStrategy s);
+std::string StrategyEnumerator(lower::SlotStrategy s);
+// The plugin's functions and table for the integrator's vertex strategies written in the
+// language (vertex_strategy_emitter.cpp); empty without any.
+std::string EmitVertexStrategies(const std::vector<lower::StrategyKernel>& strategies);
 std::string HeuristicEnumerator(lower::ir::Heuristic h);
 
 } // namespace aether::codegen

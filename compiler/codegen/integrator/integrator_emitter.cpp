@@ -9,8 +9,11 @@ namespace aether::codegen {
 
 using namespace lower::ir;
 
-std::string StrategyEnumerator(lower::RuntimeStrategy s) {
-    return std::string("aether::rt::StrategyId::") + lower::RuntimeStrategyIdentifier(s);
+std::string StrategyEnumerator(lower::SlotStrategy s) {
+    if (s.IsGenerated()) {
+        return "aether::rt::GeneratedStrategy(" + std::to_string(s.generated) + ")";
+    }
+    return std::string("aether::rt::StrategyId::") + lower::RuntimeStrategyIdentifier(s.runtime);
 }
 
 std::string HeuristicEnumerator(Heuristic h) {

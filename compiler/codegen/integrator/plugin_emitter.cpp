@@ -33,7 +33,9 @@ std::string CppPrinter::Plugin() {
            "#include \"integrator/path_array.h\"\n#include \"integrator/plugin.h\"\n\n"
         << "#include <algorithm>\n#include <array>\n#include <cmath>\n#include <cstdint>\n"
            "#include <numbers>\n#include <string>\n#include <tuple>\n\n"
-        << "namespace {\n\n";
+        << (integrator_.vertexStrategies.empty() ? "" : "#include \"math/kernel.h\"\n\n")
+        << "namespace {\n\n"
+        << EmitVertexStrategies(integrator_.vertexStrategies);
     out << "struct Parameters {\n";
     for (const IntegratorParameter& p : integrator_.parameters) {
         out << "    " << TypeName(p.type) << " " << CppName(p.name) << ";\n";
@@ -80,8 +82,10 @@ std::string CppPrinter::Plugin() {
         << "    const State& state = *static_cast<const State*>(opaque);\n"
         << "    aether::rt::PathArena arena;\n"
         << "    aether::rt::SampleRecords records(control ? control->records : nullptr);\n"
-        << "    const aether::rt::PathContext context{state.scene, sampler, pFilm, &arena, "
-           "control, &records};\n";
+        << "    const aether::rt::PathContext context{.scene = state.scene, .sampler = sampler, "
+           ".pFilm = pFilm, .arena = &arena, .control = control, .records = &records"
+        << (integrator_.vertexStrategies.empty() ? "" : ", .strategies = strategies::kTable")
+        << "};\n";
     if (pixel.result.Is(TypeKind::Rgb)) {
         out << "    return Pixel(state.params, context, x, y);\n}\n\n";
     } else {

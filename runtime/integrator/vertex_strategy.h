@@ -1,0 +1,36 @@
+// Vertex strategies written in the language, as a compiled integrator hands them to its paths:
+// a table of the generated functions that sample a vertex after a path's last one and give the
+// density of any vertex there, which the compiler derived from the strategy's code. A slot
+// holding one has the StrategyId GeneratedStrategy(k), k its index in the table.
+#pragma once
+
+#include "integrator/vertex.h"
+
+#include <cstdint>
+
+namespace aether::rt {
+
+struct PathContext;
+
+// What a vertex strategy reads: the pixel sample's context (sampler, scene) and the vertex it
+// extends the path from.
+struct VertexSampling {
+    const PathContext* context;
+    const Vertex* back;
+};
+
+struct VertexStrategy {
+    const char* name; // as the source spells it
+    // Writes the vertex and its density (per unit area); false where the strategy produces
+    // none (its ray left the scene).
+    bool (*sample)(const VertexSampling& s, Vertex* v, float* pdf);
+    // The density of vertex v as this strategy's sample after s.back (0 where it cannot be).
+    float (*pdf)(const VertexSampling& s, const Vertex& v);
+};
+
+// Scene.intersect(o, d) (compiler/language/runtime_interface.def): the surface the ray from o
+// in the unit direction d reaches first, written into `hit` as a surface vertex; false where it
+// reaches none. A ray that leaves the vertex it extends the path from starts off its surface.
+bool IntersectScene(const VertexSampling& s, Vec3f o, Vec3f d, Vertex* hit);
+
+} // namespace aether::rt
