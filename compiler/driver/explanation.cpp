@@ -50,6 +50,8 @@ struct Explanation {
     std::string pdf;                                 // guarded: 0 outside the image
     // Tables whose samples the map reads: "image warps u0, u1", in the branch's uniforms.
     std::vector<std::string> tables;
+    // A vertex strategy's density where its ray reaches no surface: the ray direction's, at x.
+    std::string environment;
 };
 
 std::string List(const std::vector<int>& v, const char* prefix) {
@@ -86,7 +88,8 @@ Explanation Explain(const frontend::StrategyItem& s, const lower::LoweredStrateg
                   form.inverse.patterns,
                   {},
                   ToString(form.pdf),
-                  {}};
+                  {},
+                  ""};
     for (const lower::TableWarp& w : branch.warps) {
         std::vector<int> engine;
         for (int d = w.dimension; d < w.dimension + w.count; ++d) {
@@ -148,6 +151,11 @@ void PrintText(const Explanation& e, std::ostream& out) {
     }
     // The guarded form (0 outside the image) is long; --format json has it.
     out << "  pdf(x)     " << e.density << "   (where x has a preimage; 0 elsewhere)\n";
+    if (!e.environment.empty()) {
+        out << "  no hit     " << e.environment
+            << "   (solid angle: where the ray reaches no surface, the vertex at infinity in "
+               "direction x)\n";
+    }
 }
 
 // A strategy with choices: each branch's derivation after the items it takes. The sample and
@@ -289,6 +297,12 @@ void WriteExplanation(const lower::DerivedStrategy& derived, const std::string& 
         branches.push_back(Explain(*derived.item, derived.lowered, b, derived.forms[b], location,
                                    latex ? symbolic::ToLatex : symbolic::ToString,
                                    latex ? " \\cdot " : " * "));
+        if (b < derived.environments.size() && format == ExplanationFormat::Text) {
+            branches.back().environment =
+                Explain(*derived.item, derived.lowered, b, derived.environments[b], location,
+                        symbolic::ToString, " * ")
+                    .density;
+        }
     }
     if (latex) {
         PrintLatex(branches, out);

@@ -125,6 +125,7 @@ LoweredBranch Lowering::Branch(Expr output) {
         auto cast = std::make_shared<ConstantCall>(*cast_);
         cast->origin = symbolic::Substitute(cast->origin, renumber);
         cast->direction = symbolic::Substitute(cast->direction, renumber);
+        cast->forward = symbolic::Simplify(symbolic::Substitute(cast->forward, renumber));
         branch.cast = std::move(cast);
     }
     if (accepted_) {

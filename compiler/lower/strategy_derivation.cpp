@@ -1,6 +1,7 @@
 #include "lower/strategy_derivation.h"
 
 #include "lower/derivation.h"
+#include "symbolic/ops.h"
 #include "symbolic/printer.h"
 
 #include <cstdio>
@@ -59,7 +60,7 @@ DeriveStrategy(const frontend::StrategyItem& strategy, const sema::LoadedModule&
         diags.Report(frontend::DiagnosticKind::NotLowerable, failure->range, failure->message);
         return std::nullopt;
     }
-    DerivedStrategy result{&strategy, std::get<lower::LoweredStrategy>(lowered), {}, {}};
+    DerivedStrategy result{&strategy, std::get<lower::LoweredStrategy>(lowered), {}, {}, {}};
     const lower::LoweredStrategy& s = result.lowered;
     result.point = ctx.Parameter(PointName(strategy), s.branches.front().output->shape());
     if (strategy.inverseBody) {
@@ -104,11 +105,26 @@ DeriveStrategy(const frontend::StrategyItem& strategy, const sema::LoadedModule&
                                    "which has probabilities but no density");
                 return std::nullopt;
             }
-            auto derived =
-                symbolic::DerivePdf(branch.output, result.point, tolerance, branch.accepted);
+            // A vertex strategy's ray goes forward; where it reaches nothing, its vertex is
+            // at infinity in the ray's direction, of that direction's density.
+            const symbolic::Expr forward = branch.cast ? branch.cast->forward : symbolic::Expr();
+            const symbolic::Expr accepted = forward && branch.accepted
+                                                ? symbolic::And(branch.accepted, forward)
+                                            : forward ? forward
+                                                      : branch.accepted;
+            auto derived = symbolic::DerivePdf(branch.output, result.point, tolerance, accepted);
             if (!derived) {
                 CannotDerive(strategy, derived.error(), map, diags);
                 return std::nullopt;
+            }
+            if (branch.cast) {
+                auto environment = symbolic::DerivePdf(branch.cast->direction, result.point,
+                                                       tolerance, branch.accepted);
+                if (!environment) {
+                    CannotDerive(strategy, environment.error(), map, diags);
+                    return std::nullopt;
+                }
+                result.environments.push_back(*environment);
             }
             const symbolic::PdfForm& first = result.forms.empty() ? *derived : result.forms.front();
             const lower::LoweredBranch& a = s.branches.front();
@@ -185,6 +201,11 @@ std::optional<StrategyKernel> DeriveKernel(const frontend::StrategyItem& strateg
         kb.accepted = branch.accepted;
         kb.form = derived->forms[b];
         kb.cast = branch.cast;
+        if (branch.cast) {
+            kb.accepted = kb.accepted ? symbolic::And(kb.accepted, branch.cast->forward)
+                                      : branch.cast->forward;
+            kb.environment = derived->environments.at(b);
+        }
         k.branches.push_back(std::move(kb));
     }
     k.oneToOne = derived->oneToOne;

@@ -22,6 +22,9 @@ struct DerivedStrategy {
     symbolic::Expr point; // the parameter standing for the query point of pdf and inverse
     // forms[b]: the pdf of branch b's continuous map (without its choices' probability).
     std::vector<symbolic::PdfForm> forms;
+    // For a vertex strategy, environments[b]: the pdf of branch b's ray direction, the density
+    // of the vertex at infinity where the ray reaches no surface.
+    std::vector<symbolic::PdfForm> environments;
     // The choices' probability times the density at a sample is the pdf there
     // (lower::IsOneToOne).
     bool oneToOne = false;

@@ -42,7 +42,11 @@ struct KernelBranch {
     std::vector<int> dimensions;
     symbolic::PdfForm form;
     symbolic::Expr accepted; // its require(...)s in the engine's uniforms; null without
-    std::shared_ptr<const ConstantCall> cast; // a vertex strategy's ray cast
+    // A vertex strategy's ray cast (accepted then includes its forward condition), and the
+    // branch where the ray reaches no surface: the vertex at infinity in its direction, of the
+    // direction's density per unit solid angle (none where the direction has none).
+    std::shared_ptr<const ConstantCall> cast;
+    std::optional<symbolic::PdfForm> environment;
 };
 
 struct StrategyKernel {

@@ -103,9 +103,7 @@ Expr Lowering::CallRecordMethod(const CallExpr& e, const MemberExpr& callee, con
         castOutput_ = symbolic::Add(o, symbolic::Mul(t, d));
         // A ray goes forward: the point behind the origin on the same line (the preimage -d,
         // at t < 0) is not one the cast reaches.
-        const Expr forward = symbolic::Lt(ctx_.Literal(0), t);
-        accepted_ = accepted_ ? symbolic::And(accepted_, forward) : forward;
-        acceptedRange_ = e.range;
+        record.cast->forward = symbolic::Lt(ctx_.Literal(0), t);
         return castOutput_;
     }
     Fail(callee.member.range, "the method '" + name + "' is not lowered in strategies");

@@ -24,7 +24,10 @@ struct RecordField {
 struct ConstantCall {
     std::string name;                 // the record's name in the parameters' ("hit")
     symbolic::Expr origin, direction; // in the uniforms and the strategy's parameters
-    std::vector<RecordField> fields;  // what the strategy reads of the record
+    // 0 < t at the record's plane: the ray reaches the vertex going forward (null until the
+    // record's point_from_ray is lowered).
+    symbolic::Expr forward;
+    std::vector<RecordField> fields; // what the strategy reads of the record
 };
 
 // What a vertex strategy (one returning a Vertex, with Path and Scene parameters) reads of the

@@ -627,6 +627,14 @@ bool IntersectScene(const VertexSampling& s, Vec3f o, Vec3f d, Vertex* hit) {
     return true;
 }
 
+bool EnvironmentInDirection(const VertexSampling& s, Vec3f d, Vertex* v) {
+    if (s.context->scene->emitterTable.Environments().empty()) {
+        return false;
+    }
+    *v = EnvironmentVertex(d);
+    return true;
+}
+
 float Path::PendingPdf(const PathNode& node) const {
     // SampleBsdfBounce's expression, from the same values: the previous node's BSDF and wo,
     // the direction towards this vertex (-wo, bit for bit), q and the Jacobian it kept.
@@ -690,9 +698,10 @@ float Path::DensityAt(StrategyId strategy, int i) const {
         return table.AreaDensity(target.shape, target.primitive);
     }
     default:
-        // As SampleGenerated: after a vertex that scatters, a point on a shape.
-        if (i < 2 || !Connectable(VertexAt(i - 1)) || target.kind != Vertex::Kind::Surface
-            || target.shape < 0) {
+        // As SampleGenerated: after a vertex that scatters, a point on a shape or at
+        // infinity.
+        if (i < 2 || !Connectable(VertexAt(i - 1)) || target.kind == Vertex::Kind::Sensor
+            || (target.kind == Vertex::Kind::Surface && target.shape < 0)) {
             return 0;
         }
         return Generated(strategy).pdf({context_, &VertexAt(i - 1)}, target);

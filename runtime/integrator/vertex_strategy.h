@@ -32,5 +32,8 @@ struct VertexStrategy {
 // in the unit direction d reaches first, written into `hit` as a surface vertex; false where it
 // reaches none. A ray that leaves the vertex it extends the path from starts off its surface.
 bool IntersectScene(const VertexSampling& s, Vec3f o, Vec3f d, Vertex* hit);
+// Where a ray reaches no surface: the vertex at infinity in the unit direction d, where the
+// scene has an environment emitter; false where it has none (the ray leaves the scene).
+bool EnvironmentInDirection(const VertexSampling& s, Vec3f d, Vertex* v);
 
 } // namespace aether::rt

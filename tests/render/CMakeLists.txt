@@ -13,10 +13,14 @@ set(aether_render_environment
     "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache"
     "LSAN_OPTIONS=use_tls=0:suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp")
 
-# aether_image_test(NAME INTEGRATOR SCENE ARGS...)
+# aether_image_test(NAME INTEGRATOR SCENE ARGS...): INTEGRATOR names one of examples/integrators/,
+# or is the path of another .aeth file.
 function(aether_image_test name integrator scene)
+    if(NOT IS_ABSOLUTE ${integrator})
+        set(integrator ${aether_integrators}/${integrator}.aeth)
+    endif()
     add_test(NAME render.${name}
-        COMMAND ${aether_image_test} ${aether_integrators}/${integrator}.aeth ${scene} ${ARGN})
+        COMMAND ${aether_image_test} ${integrator} ${scene} ${ARGN})
     set_tests_properties(render.${name} PROPERTIES
         ENVIRONMENT "${aether_render_environment}"
         RESOURCE_LOCK aether_render_cpu)
@@ -35,6 +39,9 @@ aether_image_test(cornell-box.path.fast-traversal path ${aether_cornell}
 # compiler: the same reference.
 aether_image_test(cornell-box.path-uniform path_uniform ${aether_cornell}
     --reference cornell-box --resolution 128x128 --max-depth 8 --spp 512)
+# A vertex strategy with a discrete choice (tests/render/integrators/path_mixture.aeth).
+aether_image_test(cornell-box.path-mixture ${CMAKE_CURRENT_SOURCE_DIR}/integrators/path_mixture.aeth
+    ${aether_cornell} --reference cornell-box --resolution 128x128 --max-depth 8 --spp 512)
 aether_image_test(cornell-box.direct direct ${aether_cornell}
     --reference cornell-box-direct --resolution 128x128)
 aether_image_test(veach-mis.path path ${aether_scenes}/veach-mis.xml
@@ -42,6 +49,8 @@ aether_image_test(veach-mis.path path ${aether_scenes}/veach-mis.xml
 aether_image_test(veach-mis.direct direct ${aether_scenes}/veach-mis.xml
     --reference veach-mis-direct)
 aether_image_test(envmap.path path ${aether_scenes}/envmap.xml --reference envmap --max-depth 3)
+aether_image_test(envmap.path-uniform path_uniform ${aether_scenes}/envmap.xml --reference envmap
+    --max-depth 3)
 aether_image_test(materials.path path ${aether_scenes}/materials.xml
     --reference materials --max-depth 6)
 aether_image_test(rough-glass.path path ${aether_scenes}/rough-glass.xml

@@ -82,10 +82,10 @@ std::string EmitSampleLeaf(const StrategyKernel& s, const KernelBranch& b, const
 // the choice the branches share there is drawn from the table of its weights.
 std::string EmitSampleTree(const StrategyKernel& s, const std::vector<std::size_t>& group,
                            std::size_t depth, const std::string& pmf, const std::string& indent,
-                           Precision precision, int& temporaries) {
+                           Precision precision, int& temporaries, const SampleLeaf& leaf) {
     const KernelBranch& first = s.branches[group.front()];
     if (first.choices.size() == depth) {
-        return EmitSampleLeaf(s, first, pmf, indent, precision, temporaries);
+        return leaf(first, pmf, indent, temporaries);
     }
     const KernelChoice& site = first.choices[depth];
     const std::string d = std::to_string(depth);
@@ -126,7 +126,7 @@ std::string EmitSampleTree(const StrategyKernel& s, const std::vector<std::size_
                        ? "{\n"
                        : "if (item" + d + " == " + std::to_string(children[i].first) + ") {\n");
         code += EmitSampleTree(s, children[i].second, depth + 1, pmfHere, inner, precision,
-                               temporaries);
+                               temporaries, leaf);
     }
     code += indent + "}\n";
     if (children.size() == 1) {
@@ -138,16 +138,25 @@ std::string EmitSampleTree(const StrategyKernel& s, const std::vector<std::size_
 
 } // namespace
 
-void EmitSample(const StrategyKernel& s, Precision precision, std::string& out) {
-    const Names n = NamesOf(s);
+std::string EmitChoiceTree(const StrategyKernel& s, Precision precision, int& temporaries,
+                           const SampleLeaf& leaf) {
     std::vector<std::size_t> all;
     for (std::size_t b = 0; b < s.branches.size(); ++b) {
         all.push_back(b);
     }
+    return EmitSampleTree(s, all, 0, "", "    ", precision, temporaries, leaf);
+}
+
+void EmitSample(const StrategyKernel& s, Precision precision, std::string& out) {
+    const Names n = NamesOf(s);
     int temporaries = 0;
     out += "// " + s.location + ": " + s.declaration + "\n";
     out += SampleSignature(n) + " {\n"
-           + EmitSampleTree(s, all, 0, "", "    ", precision, temporaries) + "}\n\n";
+           + EmitChoiceTree(s, precision, temporaries,
+                            [&](const KernelBranch& b, const std::string& pmf,
+                                const std::string& indent,
+                                int& t) { return EmitSampleLeaf(s, b, pmf, indent, precision, t); })
+           + "}\n\n";
 }
 
 // The pdf: the sum over the branches of their choices' probability times their guarded density.

@@ -66,6 +66,16 @@ std::size_t PreimageCount(const StrategyKernel& s); // over all branches
 bool HasChoices(const StrategyKernel& s);
 bool HasWarps(const StrategyKernel& s);
 
+// What a sample does once its choices are made: the code of branch b, whose choices'
+// probability is the C++ product `pmf` ("" without choices), indented by `indent`, numbering its
+// temporaries from `temporaries` on (and leaving it past them).
+using SampleLeaf = std::function<std::string(const KernelBranch& b, const std::string& pmf,
+                                             const std::string& indent, int& temporaries)>;
+// The strategy's choices as a tree of ifs, each drawn from the table of its weights (the
+// strategy's uniforms are `u`), with `leaf` at the end of every branch.
+std::string EmitChoiceTree(const StrategyKernel& s, Precision precision, int& temporaries,
+                           const SampleLeaf& leaf);
+
 // The definitions of SampleNAME, NAMEPDF, NAMEPDFOnSupport and InvertNAME, appended to `out`.
 void EmitSample(const StrategyKernel& s, Precision precision, std::string& out);
 void EmitPdf(const StrategyKernel& s, Precision precision, std::string& out);

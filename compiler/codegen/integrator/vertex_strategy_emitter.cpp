@@ -9,7 +9,9 @@
 #include "symbolic/ops.h"
 #include "symbolic/simplify.h"
 
+#include <algorithm>
 #include <stdexcept>
+#include <unordered_set>
 
 namespace aether::codegen {
 
@@ -59,6 +61,39 @@ std::string DrawUniforms(int count) {
                       : "    const " + UniformType(count) + " u{" + draws + "};\n";
 }
 
+// The parameters under e, each node visited once (the DAG shares subexpressions).
+void CollectParameters(Expr e, std::unordered_set<const symbolic::Node*>& visited,
+                       std::unordered_set<const symbolic::Node*>& found) {
+    if (!visited.insert(e.get()).second) {
+        return;
+    }
+    if (e->Is(symbolic::NodeKind::Parameter)) {
+        found.insert(e.get());
+    }
+    for (Expr operand : e->operands()) {
+        CollectParameters(operand, visited, found);
+    }
+}
+
+// The strategy where its ray reaches no surface, NAME_environment: the ray direction's map
+// and density (of the vertex at infinity), which read nothing of the record.
+StrategyKernel EnvironmentKernel(const StrategyKernel& k) {
+    StrategyKernel environment = k;
+    environment.name = k.name + "_environment";
+    for (lower::KernelBranch& b : environment.branches) {
+        b.output = b.cast->direction;
+        b.form = *b.environment;
+    }
+    // Only the parameters the direction's density reads (not the record's, nor the origin).
+    std::unordered_set<const symbolic::Node*> visited, read;
+    for (const lower::KernelBranch& b : environment.branches) {
+        CollectParameters(b.form.pdf, visited, read);
+    }
+    std::erase_if(environment.parameters, [&](Expr p) { return !read.count(p.get()); });
+    return environment;
+}
+
+// NAMEPDF(point, parameters...).
 std::string PdfCall(const StrategyKernel& k, const std::string& point) {
     std::string call = CamelCase(k.name) + "PDF(" + point;
     for (Expr p : k.parameters) {
@@ -67,29 +102,25 @@ std::string PdfCall(const StrategyKernel& k, const std::string& point) {
     return call + ")";
 }
 
-// bool SampleNAME(s, v, pdf): the uniforms, the ray, its cast, the vertex on the record's
-// plane and its density.
-std::string EmitVertexSample(const StrategyKernel& k) {
-    const lower::KernelBranch& b = k.branches.front();
+// One branch of SampleNAME once its choices are made (their probability `pmf`): the ray, its
+// cast, the vertex on the record's plane or at infinity, and its density.
+std::string EmitVertexLeaf(const StrategyKernel& k, const lower::KernelBranch& b,
+                           const std::string& pmf, const std::string& indent, int& temporaries) {
     const lower::ConstantCall& cast = *b.cast;
-    ExpressionEmitter emitter(Precision::F32);
+    ExpressionEmitter emitter(Precision::F32, indent, temporaries);
     BindLeaves(emitter, k, &b, /*withPoint=*/false);
     Scalarizer scalars;
     const std::vector<Expr> origin = Components(scalars, cast.origin);
     const std::vector<Expr> direction = Components(scalars, cast.direction);
     const std::vector<Expr> x = Components(scalars, b.output);
     Expr density, accepted;
-    for (Expr c : origin) {
-        emitter.CountUses(c);
-    }
-    for (Expr c : direction) {
-        emitter.CountUses(c);
-    }
-    for (Expr c : x) {
-        emitter.CountUses(c);
+    for (const std::vector<Expr>* roots : {&origin, &direction, &x}) {
+        for (Expr c : *roots) {
+            emitter.CountUses(c);
+        }
     }
     if (k.oneToOne) {
-        density = Prepare(scalars.Scalar(symbolic::Mul(b.probability, b.form.density.atSample)));
+        density = Prepare(scalars.Scalar(b.form.density.atSample));
         emitter.CountUses(density);
     }
     if (b.accepted) {
@@ -102,24 +133,49 @@ std::string EmitVertexSample(const StrategyKernel& k) {
     const std::string beforeCast = emitter.Statements();
     const std::string p = Construct(b.output->shape(), EmitAll(emitter, x));
     const std::string keep = accepted ? emitter.Emit(accepted) : std::string();
-    const std::string pdf = density ? emitter.Emit(density) : std::string();
+    const std::string atSample = density ? emitter.Emit(density) : std::string();
     const std::string afterCast = emitter.Statements().substr(beforeCast.size());
-    std::string code = "bool Sample" + CamelCase(k.name)
-                       + "(const aether::rt::VertexSampling& s, aether::rt::Vertex* v, "
-                         "float* pdf) {\n";
+    temporaries = emitter.NextTemporary();
+    const std::string in = indent + "    ";
+    std::string code = beforeCast;
+    code += indent + "const Vec3 origin = " + o + ";\n" + indent + "const Vec3 direction = " + d
+            + ";\n";
+    code += indent + "if (!aether::rt::IntersectScene(s, origin, direction, v)) {\n";
+    if (b.environment) {
+        code += in + "if (!aether::rt::EnvironmentInDirection(s, direction, v)) {\n" + in
+                + "    return false;\n" + in + "}\n";
+        code +=
+            in + "*pdf = " + PdfCall(EnvironmentKernel(k), "v->p") + ";\n" + in + "return true;\n";
+    } else {
+        code += in + "return false;\n";
+    }
+    code += indent + "}\n";
+    code += DeclareFields(cast.fields, language::InterfaceType::Hit, "v->", indent) + afterCast;
+    if (accepted) {
+        code += indent + "if (!(" + keep + ")) {\n" + in + "return false;\n" + indent + "}\n";
+    }
+    code += indent + "v->p = " + p + ";\n";
+    const std::string pdf =
+        density ? (pmf.empty() ? "" : pmf + " * ") + atSample : PdfCall(k, "v->p");
+    code += indent + "*pdf = " + pdf + ";\n" + indent + "return true;\n";
+    return code;
+}
+
+// bool SampleNAME(s, v, pdf): the path's fields and the uniforms, then the choices and, on
+// each branch, its ray and vertex.
+std::string EmitVertexSample(const StrategyKernel& k) {
+    std::string code = "// " + k.location + ": " + k.declaration + "\n";
+    code += "bool Sample" + CamelCase(k.name)
+            + "(const aether::rt::VertexSampling& s, aether::rt::Vertex* v, float* pdf) {\n";
     code += "    [[maybe_unused]] const aether::rt::Vertex& back = *s.back;\n";
     code += DeclareFields(k.vertex->back, language::InterfaceType::Vertex, "back.", "    ");
-    code += DrawUniforms(k.uniformCount) + beforeCast;
-    code += "    const Vec3 origin = " + o + ";\n    const Vec3 direction = " + d + ";\n";
-    code += "    if (!aether::rt::IntersectScene(s, origin, direction, v)) {\n        return "
-            "false;\n    }\n";
-    code += DeclareFields(cast.fields, language::InterfaceType::Hit, "v->", "    ") + afterCast;
-    if (accepted) {
-        code += "    if (!(" + keep + ")) {\n        return false;\n    }\n";
-    }
-    code += "    v->p = " + p + ";\n";
-    code += "    *pdf = " + (density ? pdf : PdfCall(k, "v->p")) + ";\n    return true;\n}\n\n";
-    return code;
+    code += DrawUniforms(k.uniformCount);
+    int temporaries = 0;
+    code += EmitChoiceTree(k, Precision::F32, temporaries,
+                           [&](const lower::KernelBranch& b, const std::string& pmf,
+                               const std::string& indent,
+                               int& t) { return EmitVertexLeaf(k, b, pmf, indent, t); });
+    return code + "}\n\n";
 }
 
 // float NAMEPdf(s, v): the derived density at the vertex, its record read from it.
@@ -129,8 +185,20 @@ std::string EmitPdfOfVertex(const StrategyKernel& k) {
                          "{\n";
     code += "    [[maybe_unused]] const aether::rt::Vertex& back = *s.back;\n";
     code += DeclareFields(k.vertex->back, language::InterfaceType::Vertex, "back.", "    ");
-    code +=
-        DeclareFields(k.branches.front().cast->fields, language::InterfaceType::Hit, "v.", "    ");
+    std::vector<RecordField> fields; // every branch's record, read from the vertex
+    for (const lower::KernelBranch& b : k.branches) {
+        for (const RecordField& f : b.cast->fields) {
+            if (std::none_of(fields.begin(), fields.end(),
+                             [&](const RecordField& g) { return g.parameter == f.parameter; })) {
+                fields.push_back(f);
+            }
+        }
+    }
+    code += DeclareFields(fields, language::InterfaceType::Hit, "v.", "    ");
+    if (k.branches.front().environment) {
+        code += "    if (v.kind == aether::rt::Vertex::Kind::Environment) {\n        return "
+                + PdfCall(EnvironmentKernel(k), "v.p") + ";\n    }\n";
+    }
     code += "    return " + PdfCall(k, "v.p") + ";\n}\n\n";
     return code;
 }
@@ -148,17 +216,21 @@ std::string EmitVertexStrategies(const std::vector<StrategyKernel>& strategies) 
                       "using Mat3 = aether::kernel::Mat3<Float>;\n"
                       "using aether::kernel::HalfVectorSum;\nusing aether::kernel::InverseLength;\n"
                       "using aether::kernel::SafeAcos;\nusing aether::kernel::SafeAsin;\n"
-                      "using aether::kernel::SafeSqrt;\nusing aether::kernel::Sign;\n"
+                      "using aether::kernel::SafeSqrt;\nusing "
+                      "aether::kernel::SampleDiscrete;\nusing aether::kernel::Sign;\n"
                       "using aether::kernel::UnitExcess;\n"
                       "[[maybe_unused]] constexpr Float kPi = aether::kernel::kPi<Float>;\n\n";
     for (const StrategyKernel& k : strategies) {
-        if (k.branches.size() != 1 || !k.branches.front().choices.empty()
-            || !k.branches.front().warps.empty() || !k.branches.front().cast || !k.vertex) {
+        if (!k.vertex || std::any_of(k.branches.begin(), k.branches.end(), [](const auto& b) {
+                return !b.cast || !b.warps.empty();
+            })) {
             throw std::logic_error("vertex strategy '" + k.name
-                                   + "': choices and tables are not emitted yet");
+                                   + "': a branch without its ray cast, or with a table");
         }
         cpp::detail::EmitPdf(k, Precision::F32, out);
-        out += "// " + k.location + ": " + k.declaration + "\n";
+        if (k.branches.front().environment) {
+            cpp::detail::EmitPdf(EnvironmentKernel(k), Precision::F32, out);
+        }
         out += EmitVertexSample(k) + EmitPdfOfVertex(k);
     }
     out += "const aether::rt::VertexStrategy kTable[] = {\n";
