@@ -26,6 +26,12 @@ add_test(NAME docs.diagnostic_codes
             ${PROJECT_SOURCE_DIR}/compiler/frontend/diagnostic_codes.def
             ${PROJECT_SOURCE_DIR}/docs/diagnostics.md ${CMAKE_CURRENT_SOURCE_DIR}/lit)
 
+# The runtime's interface (fields and methods of Vertex, Hit, Scene) is documented, as it is.
+add_test(NAME docs.runtime_interface
+    COMMAND ${AETHER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_runtime_interface.py
+            ${PROJECT_SOURCE_DIR}/compiler/language/runtime_interface.def
+            ${PROJECT_SOURCE_DIR}/docs/language.md)
+
 # The standard library checks cleanly (no errors, no warnings).
 file(GLOB_RECURSE aether_stdlib_modules CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/stdlib/*.aeth)
 add_test(NAME stdlib.check COMMAND aethc check ${aether_stdlib_modules})

@@ -223,16 +223,26 @@ void Lowering::ExpressionStatement(const Expr& e, ir::Body& out, SourceRange whe
             out.push_back(Make(ir::StmtKind::Sample, where, {}, base->variable));
             return;
         }
-        const auto* name =
-            call->arguments.empty() ? nullptr : call->arguments[0].value->As<NameExpr>();
-        const sema::Resolution* r = name ? semantics_.ResolutionOf(*name) : nullptr;
+        // The strategy, by name or as alias.strategy of a module imported under an alias.
+        const frontend::Expr* named =
+            call->arguments.empty() ? nullptr : call->arguments[0].value.get();
+        const auto* name = named ? named->As<NameExpr>() : nullptr;
+        const auto* qualified = named ? named->As<MemberExpr>() : nullptr;
+        const sema::Resolution* r = name        ? semantics_.ResolutionOf(*name)
+                                    : qualified ? semantics_.ItemOf(*qualified)
+                                                : nullptr;
         const auto* ext =
             r && r->kind == sema::Resolution::Kind::Item ? r->item->As<ExternItem>() : nullptr;
         if (r && r->kind == sema::Resolution::Kind::Item && r->item->As<StrategyItem>()) {
             auto stmt = Make(ir::StmtKind::Append, where, {}, base->variable);
-            stmt->strategy = Appended(*name, *r, *call);
+            stmt->strategy =
+                Appended(name ? name->name : qualified->member.name, named->range, *r, *call);
             out.push_back(stmt);
             return;
+        }
+        if (!name) {
+            throw Unsupported{call->range, "append takes a strategy: a vertex strategy or one the "
+                                           "runtime implements (stdlib/path/strategies.aeth)"};
         }
         if (!ext || !ext->isStrategy) {
             throw Unsupported{call->range, "append takes a strategy: a vertex strategy or one the "
@@ -255,15 +265,15 @@ void Lowering::ExpressionStatement(const Expr& e, ir::Body& out, SourceRange whe
 
 // A strategy of the program that returns a Vertex: compiled with the integrator, numbered in
 // the order of first appends.
-SlotStrategy Lowering::Appended(const NameExpr& name, const sema::Resolution& r,
+SlotStrategy Lowering::Appended(const std::string& name, SourceRange at, const sema::Resolution& r,
                                 const CallExpr& call) {
     const auto& strategy = *r.item->As<StrategyItem>();
     const auto* result =
         strategy.signature.result ? strategy.signature.result->As<NamedType>() : nullptr;
     if (!result || result->name.name != "Vertex") {
-        throw Unsupported{name.range, "'" + name.name
-                                          + "' is not a vertex strategy: a path appends strategies "
-                                            "that return a Vertex"};
+        throw Unsupported{at, "'" + name
+                                  + "' is not a vertex strategy: a path appends strategies that "
+                                    "return a Vertex"};
     }
     for (const Parameter& p : strategy.signature.parameters) {
         const auto* type = p.type->As<NamedType>();
@@ -275,7 +285,7 @@ SlotStrategy Lowering::Appended(const NameExpr& name, const sema::Resolution& r,
     }
     if (call.arguments.size() > 1) {
         throw Unsupported{call.arguments[1].value->range,
-                          "'" + name.name + "' takes no arguments besides its path and scene"};
+                          "'" + name + "' takes no arguments besides its path and scene"};
     }
     for (size_t k = 0; k < appended_.size(); ++k) {
         if (appended_[k].item == &strategy) {
@@ -501,6 +511,13 @@ std::optional<ir::Integrator> LowerIntegrator(const sema::Program&,
             DeriveKernel(*a.item, *a.module, semantics, *integrator->symbols, sources, diags,
                          symbolic::GuardTolerance::Float());
         if (!kernel) {
+            return std::nullopt;
+        }
+        if (std::any_of(kernel->branches.begin(), kernel->branches.end(),
+                        [](const KernelBranch& b) { return !b.warps.empty(); })) {
+            diags.Report(DiagnosticKind::NoSuchIntegrator, a.item->name.range,
+                         "a vertex strategy that samples a table is not compiled in integrators "
+                         "yet");
             return std::nullopt;
         }
         integrator->vertexStrategies.push_back(std::move(*kernel));

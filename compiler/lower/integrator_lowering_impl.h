@@ -96,7 +96,8 @@ public:
     const std::vector<AppendedStrategy>& AppendedStrategies() const { return appended_; }
 
 private:
-    SlotStrategy Appended(const NameExpr& name, const sema::Resolution& r, const CallExpr& call);
+    SlotStrategy Appended(const std::string& name, SourceRange at, const sema::Resolution& r,
+                          const CallExpr& call);
     std::vector<AppendedStrategy> appended_;
 };
 

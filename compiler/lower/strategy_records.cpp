@@ -12,8 +12,11 @@ namespace aether::lower::strategy_lowering {
 
 namespace {
 
-// The prefix of a marker's name: no identifier starts with it, so no source name meets one.
-constexpr const char* kMarker = "{record}";
+// A marker's name: its kind in braces, then the record's name. No identifier starts with a
+// brace, so no source name meets one, and records of different kinds never share a marker.
+std::string MarkerName(int kind, const std::string& name) {
+    return "{" + std::to_string(kind) + "}" + name;
+}
 
 Shape ShapeOfField(language::InterfaceType t) {
     return t == language::InterfaceType::Frame  ? Shape::Matrix(3)
@@ -42,7 +45,8 @@ const Lowering::Record* Lowering::RecordOf(Expr e) const {
 }
 
 Expr Lowering::Marker(Record record) {
-    Expr marker = ctx_.Parameter(kMarker + record.name, Shape::Scalar());
+    Expr marker =
+        ctx_.Parameter(MarkerName(static_cast<int>(record.kind), record.name), Shape::Scalar());
     records_[marker.get()] = std::move(record);
     return marker;
 }

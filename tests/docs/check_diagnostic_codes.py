@@ -8,6 +8,8 @@ import os
 import re
 import sys
 
+from report import report
+
 
 def main(argv):
     if len(argv) != 4:
@@ -26,10 +28,7 @@ def main(argv):
     problems += ["%s has no lit test checking '[%s]'" % (c, c) for c in codes if c not in tested]
     problems += ["%s documents %s, which does not exist" % (doc, c)
                  for c in sorted(documented - set(codes))]
-    for p in problems:
-        print(p)
-    print("%d diagnostic codes, %d problems" % (len(codes), len(problems)))
-    return 1 if problems or not codes else 0
+    return report(problems, "%d diagnostic codes" % len(codes), codes)
 
 
 if __name__ == "__main__":

@@ -84,10 +84,12 @@ StrategyKernel EnvironmentKernel(const StrategyKernel& k) {
         b.output = b.cast->direction;
         b.form = *b.environment;
     }
-    // Only the parameters the direction's density reads (not the record's, nor the origin).
+    // Only the parameters the direction's density and the choices' probabilities read (not
+    // the record's, nor the origin).
     std::unordered_set<const symbolic::Node*> visited, read;
     for (const lower::KernelBranch& b : environment.branches) {
         CollectParameters(b.form.pdf, visited, read);
+        CollectParameters(b.probability, visited, read);
     }
     std::erase_if(environment.parameters, [&](Expr p) { return !read.count(p.get()); });
     return environment;
@@ -220,7 +222,16 @@ std::string EmitVertexStrategies(const std::vector<StrategyKernel>& strategies) 
                       "aether::kernel::SampleDiscrete;\nusing aether::kernel::Sign;\n"
                       "using aether::kernel::UnitExcess;\n"
                       "[[maybe_unused]] constexpr Float kPi = aether::kernel::kPi<Float>;\n\n";
-    for (const StrategyKernel& k : strategies) {
+    // C++ names of their own: two modules may define strategies of the same name.
+    std::vector<StrategyKernel> named = strategies;
+    std::unordered_set<std::string> used;
+    for (StrategyKernel& k : named) {
+        const std::string source = k.name;
+        for (int n = 2; !used.insert(CamelCase(k.name)).second; ++n) {
+            k.name = source + "_" + std::to_string(n);
+        }
+    }
+    for (const StrategyKernel& k : named) {
         if (!k.vertex || std::any_of(k.branches.begin(), k.branches.end(), [](const auto& b) {
                 return !b.cast || !b.warps.empty();
             })) {
@@ -234,9 +245,9 @@ std::string EmitVertexStrategies(const std::vector<StrategyKernel>& strategies) 
         out += EmitVertexSample(k) + EmitPdfOfVertex(k);
     }
     out += "const aether::rt::VertexStrategy kTable[] = {\n";
-    for (const StrategyKernel& k : strategies) {
-        out += "    {\"" + k.name + "\", Sample" + CamelCase(k.name) + ", " + CamelCase(k.name)
-               + "Pdf},\n";
+    for (size_t i = 0; i < named.size(); ++i) {
+        out += "    {\"" + strategies[i].name + "\", Sample" + CamelCase(named[i].name) + ", "
+               + CamelCase(named[i].name) + "Pdf},\n";
     }
     out += "};\n\n} // namespace strategies\n\n";
     return out;
