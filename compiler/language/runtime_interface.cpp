@@ -14,9 +14,10 @@ constexpr std::array kFields = {
 #include "language/runtime_interface.def"
 };
 
-// Each method's parameter types, as an array of its own that the table's span points at.
+// Each method's parameter types, as an array of its own that the table's span points at; the
+// first element is a placeholder, since an array cannot be empty (a method without parameters).
 #define AETHER_RUNTIME_METHOD(owner, name, result, how, cpp, description, ...)                     \
-    constexpr T k##owner##_##name##Parameters[] = {__VA_ARGS__};
+    constexpr T k##owner##_##name##Parameters[] = {T::Float __VA_OPT__(, ) __VA_ARGS__};
 using enum InterfaceType;
 #include "language/runtime_interface.def"
 
@@ -28,7 +29,7 @@ constexpr std::array kMethods = {
                   MethodLowering::how,                                                             \
                   cpp,                                                                             \
                   description,                                                                     \
-                  k##owner##_##name##Parameters},
+                  std::span(k##owner##_##name##Parameters).subspan(1)},
 #include "language/runtime_interface.def"
 };
 

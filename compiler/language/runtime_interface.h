@@ -9,7 +9,7 @@
 namespace aether::language {
 
 // The types of the interface's values.
-enum class InterfaceType : uint8_t { Float, Int, Bool, Vec3, Frame, Vertex, Hit, Scene };
+enum class InterfaceType : uint8_t { Float, Int, Bool, Vec3, Rgb, Frame, Vertex, Hit, Scene, Path };
 
 struct RuntimeField {
     InterfaceType owner;

@@ -103,6 +103,7 @@ public:
         };
         if (vertex_) {
             add(vertex_->back);
+            add(vertex_->pathFields);
         }
         for (const LoweredBranch& b : result.branches) {
             if (b.cast) {
@@ -241,8 +242,11 @@ public:
         if (const Record* record = RecordOf(base)) {
             return Tag(Field(*record, e.member), e.range);
         }
-        static const std::string kComponents = "xyzw";
-        const size_t i = kComponents.find(e.member.name);
+        // A vector's x, y, z, w; an rgb's r, g, b (lowered as a vec3).
+        const sema::Type* type = semantics_.TypeOf(*e.base);
+        const std::string components =
+            type && type->Is(sema::TypeKind::Rgb) ? std::string("rgb") : std::string("xyzw");
+        const size_t i = components.find(e.member.name);
         if (base->shape().IsVector() && e.member.name.size() == 1 && i != std::string::npos
             && int(i) < base->shape().rows) {
             return Tag(Component(base, int(i)), e.range);

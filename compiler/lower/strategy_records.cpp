@@ -19,9 +19,11 @@ std::string MarkerName(int kind, const std::string& name) {
 }
 
 Shape ShapeOfField(language::InterfaceType t) {
-    return t == language::InterfaceType::Frame  ? Shape::Matrix(3)
-           : t == language::InterfaceType::Vec3 ? Shape::Vector(3)
-                                                : Shape::Scalar();
+    // An rgb is three numbers, as a vec3 (its r, g, b read as components).
+    return t == language::InterfaceType::Frame ? Shape::Matrix(3)
+           : t == language::InterfaceType::Vec3 || t == language::InterfaceType::Rgb
+               ? Shape::Vector(3)
+               : Shape::Scalar();
 }
 
 } // namespace
@@ -54,8 +56,9 @@ Expr Lowering::Marker(Record record) {
 Expr Lowering::FieldParameter(const Record& record, const std::string& field, Shape shape,
                               bool orthonormal) {
     Expr parameter = ctx_.Parameter(record.name + "." + field, shape, orthonormal);
-    std::vector<RecordField>& fields =
-        record.kind == Record::Kind::Hit ? record.cast->fields : vertex_->back;
+    std::vector<RecordField>& fields = record.kind == Record::Kind::Hit    ? record.cast->fields
+                                       : record.kind == Record::Kind::Path ? vertex_->pathFields
+                                                                           : vertex_->back;
     const bool known = std::any_of(fields.begin(), fields.end(),
                                    [&](const RecordField& f) { return f.field == field; });
     if (!known) {
@@ -83,6 +86,17 @@ Expr Lowering::CallRecordMethod(const CallExpr& e, const MemberExpr& callee, con
     const std::string& name = callee.member.name;
     if (record.kind == Record::Kind::Path && name == "back" && e.arguments.empty()) {
         return Marker({Record::Kind::Vertex, record.name + ".back()", {}});
+    }
+    // What a path knows of itself is locally constant: its number of vertices (Russian
+    // roulette starts after some) and the interface's methods, as throughput().
+    if (record.kind == Record::Kind::Path && e.arguments.empty()) {
+        if (name == "size") {
+            return FieldParameter(record, "size()", Shape::Scalar(), false);
+        }
+        if (const language::RuntimeMethod* m =
+                language::FindRuntimeMethod(language::InterfaceType::Path, name)) {
+            return FieldParameter(record, name + "()", ShapeOfField(m->result), false);
+        }
     }
     if (record.kind == Record::Kind::Hit && name == "point_from_ray") {
         const std::vector<Expr> args = Arguments(e);

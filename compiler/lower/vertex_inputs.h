@@ -35,6 +35,9 @@ struct ConstantCall {
 struct VertexInputs {
     std::string path, scene; // the parameters' names ("" where the strategy has none)
     std::vector<RecordField> back;
+    // What it reads of the path itself: "size" (its number of vertices) and the interface's
+    // Path methods ("throughput").
+    std::vector<RecordField> pathFields;
 };
 
 } // namespace aether::lower

@@ -37,6 +37,8 @@ std::optional<language::InterfaceType> InterfaceOf(const Type* t) {
         return language::InterfaceType::Hit;
     case RuntimeKind::Scene:
         return language::InterfaceType::Scene;
+    case RuntimeKind::Path:
+        return language::InterfaceType::Path;
     default:
         return std::nullopt;
     }
@@ -53,6 +55,10 @@ const Type* TypeOf(language::InterfaceType t, TypeTable& types) {
         return types.Bool();
     case InterfaceType::Vec3:
         return types.Vector(3);
+    case InterfaceType::Rgb:
+        return types.Rgb();
+    case InterfaceType::Path:
+        return types.Runtime(RuntimeKind::Path);
     case InterfaceType::Frame:
         return types.Runtime(RuntimeKind::Frame);
     case InterfaceType::Vertex:

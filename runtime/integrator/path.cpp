@@ -598,7 +598,8 @@ bool Path::SampleGenerated(int i, PathNode& node) {
     const PathNode& before = *scatterer; // the node of slot i - 1
     const Vertex& v = before.vertex;
     float pdf = 0;
-    if (!Generated(node.strategy).sample({context_, &v}, &node.vertex, &pdf) || !(pdf > 0)) {
+    if (!Generated(node.strategy).sample({context_, &v, i, before.beta}, &node.vertex, &pdf)
+        || !(pdf > 0)) {
         return false;
     }
     float jacobian = 0;
@@ -704,7 +705,7 @@ float Path::DensityAt(StrategyId strategy, int i) const {
             || (target.kind == Vertex::Kind::Surface && target.shape < 0)) {
             return 0;
         }
-        return Generated(strategy).pdf({context_, &VertexAt(i - 1)}, target);
+        return Generated(strategy).pdf({context_, &VertexAt(i - 1), i, NodeAt(i - 1).beta}, target);
     }
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "integrator/vertex.h"
+#include "math/rgb.h"
 
 #include <cstdint>
 
@@ -12,11 +13,13 @@ namespace aether::rt {
 
 struct PathContext;
 
-// What a vertex strategy reads: the pixel sample's context (sampler, scene) and the vertex it
-// extends the path from.
+// What a vertex strategy reads: the pixel sample's context (sampler, scene), the vertex it
+// extends the path from, and of the path itself its number of vertices and its throughput.
 struct VertexSampling {
     const PathContext* context;
     const Vertex* back;
+    int size;
+    Rgb throughput;
 };
 
 struct VertexStrategy {

@@ -65,6 +65,9 @@ aether_image_test(furnace.path.depth-1000 path ${aether_scenes}/furnace.xml --fu
     --max-depth 1000 --spp 256)
 aether_image_test(furnace.path-uniform path_uniform ${aether_scenes}/furnace.xml --furnace 1
     --max-depth -1 --spp 256)
+# Russian roulette as a choice of a vertex strategy, at unlimited depth.
+aether_image_test(furnace.path-mixture ${CMAKE_CURRENT_SOURCE_DIR}/integrators/path_mixture.aeth
+    ${aether_scenes}/furnace.xml --furnace 1 --max-depth -1 --spp 256)
 aether_image_test(furnace.direct direct ${aether_scenes}/furnace.xml --furnace 0.75 --spp 256)
 # The path tracer limited to one bounce and the direct-lighting integrator estimate the same.
 aether_image_test(direct-agrees-with-path path ${aether_cornell} --against

@@ -26,9 +26,21 @@ using lower::RecordField;
 using lower::StrategyKernel;
 using symbolic::Expr;
 
-// The C++ of field `f` of the vertex `vertex` ("back", "v->", ...), in the kernel's types.
+// The C++ of field `f` of the vertex `vertex` ("back.", "v->", ...), or of the path the
+// sampling extends (owner Path: what VertexSampling holds), in the kernel's types.
 std::string FieldValue(const RecordField& f, language::InterfaceType owner,
                        const std::string& vertex) {
+    if (owner == language::InterfaceType::Path) {
+        if (f.field == "size()") {
+            return "static_cast<Float>(s.size)";
+        }
+        const std::string name = f.field.substr(0, f.field.find('('));
+        const language::RuntimeMethod* m = language::FindRuntimeMethod(owner, name);
+        const std::string value = "s." + std::string(m->cpp);
+        return m->result == language::InterfaceType::Rgb
+                   ? "Vec3{" + value + ".r, " + value + ".g, " + value + ".b}"
+                   : value;
+    }
     const language::RuntimeField* field = language::FindRuntimeField(owner, f.field);
     const std::string member = f.field == "point" ? "p" : std::string(field->cpp);
     if (f.parameter->shape().IsMatrix()) {
@@ -108,6 +120,10 @@ std::string PdfCall(const StrategyKernel& k, const std::string& point) {
 // cast, the vertex on the record's plane or at infinity, and its density.
 std::string EmitVertexLeaf(const StrategyKernel& k, const lower::KernelBranch& b,
                            const std::string& pmf, const std::string& indent, int& temporaries) {
+    // A branch that never produces a vertex (Russian roulette's end) casts no ray.
+    if (b.accepted && symbolic::Simplify(b.accepted)->IsLiteral(symbolic::Rational(0))) {
+        return indent + "return false;\n";
+    }
     const lower::ConstantCall& cast = *b.cast;
     ExpressionEmitter emitter(Precision::F32, indent, temporaries);
     BindLeaves(emitter, k, &b, /*withPoint=*/false);
@@ -171,6 +187,7 @@ std::string EmitVertexSample(const StrategyKernel& k) {
             + "(const aether::rt::VertexSampling& s, aether::rt::Vertex* v, float* pdf) {\n";
     code += "    [[maybe_unused]] const aether::rt::Vertex& back = *s.back;\n";
     code += DeclareFields(k.vertex->back, language::InterfaceType::Vertex, "back.", "    ");
+    code += DeclareFields(k.vertex->pathFields, language::InterfaceType::Path, "", "    ");
     code += DrawUniforms(k.uniformCount);
     int temporaries = 0;
     code += EmitChoiceTree(k, Precision::F32, temporaries,
@@ -187,6 +204,7 @@ std::string EmitPdfOfVertex(const StrategyKernel& k) {
                          "{\n";
     code += "    [[maybe_unused]] const aether::rt::Vertex& back = *s.back;\n";
     code += DeclareFields(k.vertex->back, language::InterfaceType::Vertex, "back.", "    ");
+    code += DeclareFields(k.vertex->pathFields, language::InterfaceType::Path, "", "    ");
     std::vector<RecordField> fields; // every branch's record, read from the vertex
     for (const lower::KernelBranch& b : k.branches) {
         for (const RecordField& f : b.cast->fields) {
