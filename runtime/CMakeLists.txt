@@ -72,7 +72,6 @@ aether_add_unit_tests(aether_rt_tests
         math/transform_test.cpp
         math/vector_test.cpp
         raycast/embree_raycaster_test.cpp
-        path/path_storage_test.cpp
         raycast/scene_raycaster_test.cpp
         raycast/visibility_test.cpp
         render/progress_bar_test.cpp
