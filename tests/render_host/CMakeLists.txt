@@ -15,7 +15,11 @@ add_test(NAME render_host.plugin_interrupted
             ${CMAKE_CURRENT_BINARY_DIR}/interrupted --ready-marker "constant: first sample" --
             $<TARGET_FILE:render-plugin> ${CMAKE_CURRENT_SOURCE_DIR}/plugins/constant.cpp
             --scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/slow.xml)
-set_tests_properties(render_host.plugin_renders render_host.plugin_interrupted
+# plugin_renders checks that nothing in its cache changes when nothing needs compiling: a cache of
+# its own, which no test running beside it writes to.
+set_tests_properties(render_host.plugin_renders
+    PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache-renders")
+set_tests_properties(render_host.plugin_interrupted
     PROPERTIES ENVIRONMENT "${aether_render_host_env}")
 
 # The same through aethc with the language's path tracer: SIGINT stops it within a second. Few
