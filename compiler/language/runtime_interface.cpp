@@ -53,12 +53,4 @@ const RuntimeMethod* FindRuntimeMethod(InterfaceType owner, std::string_view nam
     return nullptr;
 }
 
-std::span<const RuntimeField> AllRuntimeFields() {
-    return kFields;
-}
-
-std::span<const RuntimeMethod> AllRuntimeMethods() {
-    return kMethods;
-}
-
 } // namespace aether::language

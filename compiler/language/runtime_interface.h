@@ -9,7 +9,7 @@
 namespace aether::language {
 
 // The types of the interface's values.
-enum class InterfaceType : uint8_t { Float, Int, Bool, Vec3, Rgb, Frame, Vertex, Hit, Scene, Path };
+enum class InterfaceType : uint8_t { Float, Vec3, Rgb, Frame, Vertex, Hit, Scene, Path };
 
 struct RuntimeField {
     InterfaceType owner;
@@ -37,7 +37,5 @@ struct RuntimeMethod {
 // The field or method `name` of `owner`, or null.
 const RuntimeField* FindRuntimeField(InterfaceType owner, std::string_view name);
 const RuntimeMethod* FindRuntimeMethod(InterfaceType owner, std::string_view name);
-std::span<const RuntimeField> AllRuntimeFields();
-std::span<const RuntimeMethod> AllRuntimeMethods();
 
 } // namespace aether::language

@@ -240,11 +240,7 @@ void Lowering::ExpressionStatement(const Expr& e, ir::Body& out, SourceRange whe
             out.push_back(stmt);
             return;
         }
-        if (!name) {
-            throw Unsupported{call->range, "append takes a strategy: a vertex strategy or one the "
-                                           "runtime implements (stdlib/path/strategies.aeth)"};
-        }
-        if (!ext || !ext->isStrategy) {
+        if (!name || !ext || !ext->isStrategy) {
             throw Unsupported{call->range, "append takes a strategy: a vertex strategy or one the "
                                            "runtime implements (stdlib/path/strategies.aeth)"};
         }

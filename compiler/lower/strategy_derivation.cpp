@@ -1,7 +1,6 @@
 #include "lower/strategy_derivation.h"
 
 #include "lower/derivation.h"
-#include "symbolic/ops.h"
 #include "symbolic/printer.h"
 
 #include <cstdio>
@@ -105,18 +104,14 @@ DeriveStrategy(const frontend::StrategyItem& strategy, const sema::LoadedModule&
                                    "which has probabilities but no density");
                 return std::nullopt;
             }
-            // A vertex strategy's ray goes forward; where it reaches nothing, its vertex is
-            // at infinity in the ray's direction, of that direction's density.
-            const symbolic::Expr forward = branch.cast ? branch.cast->forward : symbolic::Expr();
-            const symbolic::Expr accepted = forward && branch.accepted
-                                                ? symbolic::And(branch.accepted, forward)
-                                            : forward ? forward
-                                                      : branch.accepted;
-            auto derived = symbolic::DerivePdf(branch.output, result.point, tolerance, accepted);
+            auto derived =
+                symbolic::DerivePdf(branch.output, result.point, tolerance, Accepted(branch));
             if (!derived) {
                 CannotDerive(strategy, derived.error(), map, diags);
                 return std::nullopt;
             }
+            // Where a vertex strategy's ray reaches nothing, its vertex is at infinity in the
+            // ray's direction, of that direction's density.
             if (branch.cast) {
                 auto environment = symbolic::DerivePdf(branch.cast->direction, result.point,
                                                        tolerance, branch.accepted);
@@ -198,12 +193,10 @@ std::optional<StrategyKernel> DeriveKernel(const frontend::StrategyItem& strateg
         kb.probability = ChoiceProbability(branch, ctx);
         kb.output = branch.output;
         kb.dimensions = branch.dimensions;
-        kb.accepted = branch.accepted;
+        kb.accepted = Accepted(branch);
         kb.form = derived->forms[b];
         kb.cast = branch.cast;
         if (branch.cast) {
-            kb.accepted = kb.accepted ? symbolic::And(kb.accepted, branch.cast->forward)
-                                      : branch.cast->forward;
             kb.environment = derived->environments.at(b);
         }
         k.branches.push_back(std::move(kb));

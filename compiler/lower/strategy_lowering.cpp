@@ -26,6 +26,14 @@ Expr ChoiceProbability(const LoweredBranch& branch, symbolic::Context& context) 
     return symbolic::Simplify(p);
 }
 
+Expr Accepted(const LoweredBranch& branch) {
+    const Expr forward = branch.cast ? branch.cast->forward : Expr();
+    if (!forward || !branch.accepted) {
+        return forward ? forward : branch.accepted;
+    }
+    return symbolic::And(branch.accepted, forward);
+}
+
 std::variant<LoweredStrategy, LoweringError>
 LowerStrategy(const StrategyItem& strategy, const sema::LoadedModule& module,
               const sema::Semantics& semantics, symbolic::Context& context, SourceMap& sources) {

@@ -68,6 +68,10 @@ struct LoweredBranch {
     std::shared_ptr<const ConstantCall> cast;
 };
 
+// What a sample of the branch must satisfy: its require(...)s and, in a vertex strategy, that
+// its ray reaches the vertex going forward; null where nothing is required.
+symbolic::Expr Accepted(const LoweredBranch& branch);
+
 // The probability of a branch's choices: the product of w_outcome / sum(w) over them (0 for a
 // choice whose weights are all 0, which Sample never takes).
 symbolic::Expr ChoiceProbability(const LoweredBranch& branch, symbolic::Context& context);

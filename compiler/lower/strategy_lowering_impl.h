@@ -63,7 +63,7 @@ public:
             choices_.clear();
             warps_.clear();
             accepted_ = Expr();
-            casts_.clear();
+            castMade_ = false;
             castOutput_ = Expr();
             cast_.reset();
             scopes_.assign(1, scope);
@@ -446,8 +446,8 @@ private:
     std::map<std::string, int> tables_;               // the strategy's table parameters
     std::map<const symbolic::Node*, Record> records_; // by marker
     std::optional<VertexInputs> vertex_;              // what a vertex strategy reads of its path
-    std::vector<std::shared_ptr<ConstantCall>> casts_; // this run's ray casts
-    Expr castOutput_;                                  // this run's point_from_ray, and its cast
+    bool castMade_ = false;                           // this run has cast its ray
+    Expr castOutput_;                                 // this run's point_from_ray, and its cast
     std::shared_ptr<const ConstantCall> cast_;
     std::string binding_; // the let being lowered, which names a record
 };

@@ -141,7 +141,7 @@ Expr Lowering::VisitConstant(const ConstantExpr& e) {
         Fail(callee->member.range,
              "'" + callee->member.name + "' is not lowered in strategies: ray casts are");
     }
-    if (!casts_.empty()) {
+    if (castMade_) {
         Fail(e.range, "a vertex strategy casts one ray (its vertex is where that ray ends)");
     }
     const std::vector<Expr> args = Arguments(*call);
@@ -149,7 +149,7 @@ Expr Lowering::VisitConstant(const ConstantExpr& e) {
     cast->name = binding_.empty() ? "hit" : binding_;
     cast->origin = args.at(0);
     cast->direction = args.at(1);
-    casts_.push_back(cast);
+    castMade_ = true;
     return Tag(Marker({Record::Kind::Hit, cast->name, cast}), e.range);
 }
 

@@ -49,10 +49,6 @@ const Type* TypeOf(language::InterfaceType t, TypeTable& types) {
     switch (t) {
     case InterfaceType::Float:
         return types.Float();
-    case InterfaceType::Int:
-        return types.Int();
-    case InterfaceType::Bool:
-        return types.Bool();
     case InterfaceType::Vec3:
         return types.Vector(3);
     case InterfaceType::Rgb:

@@ -157,6 +157,25 @@ inline float BounceDensityFrom(const Bsdf& bsdf, Vec3f wo, Vec3f wi, float q, fl
     return q * BsdfDirectionPdf(bsdf, wo, wi) * jacobian;
 }
 
+// The surface the ray from p (on a surface of geometric normal ng; 0 for none) in the unit
+// direction w reaches first, as a surface vertex; the origin moves off p's surface.
+bool CastRay(const RenderScene& scene, Vec3f p, Vec3f ng, Vec3f w, Vertex* v) {
+    if (!scene.raycaster.Intersect({OffsetRayOrigin(p, PointError(p), ng, w), w}, v, &v->p)) {
+        return false;
+    }
+    v->kind = Vertex::Kind::Surface;
+    return true;
+}
+
+// The vertex at infinity in direction w, where the scene has an environment to reach.
+bool EnvironmentAt(const RenderScene& scene, Vec3f w, Vertex* v) {
+    if (scene.emitterTable.Environments().empty()) {
+        return false;
+    }
+    *v = EnvironmentVertex(w);
+    return true;
+}
+
 bool Connectable(const Vertex& v) {
     return v.kind == Vertex::Kind::Surface && v.material >= 0;
 }
@@ -387,16 +406,7 @@ bool Path::SampleSensorDirection(int i, PathNode& node) {
 
 bool Path::Trace(int from, Vec3f w, Vertex* v) const {
     const Vertex& a = VertexAt(from);
-    const Ray ray{OffsetRayOrigin(a.p, PointError(a.p), a.ng, w), w};
-    if (context_->scene->raycaster.Intersect(ray, v, &v->p)) {
-        v->kind = Vertex::Kind::Surface;
-        return true;
-    }
-    if (!context_->scene->emitterTable.Environments().empty()) {
-        *v = EnvironmentVertex(w);
-        return true;
-    }
-    return false;
+    return CastRay(*context_->scene, a.p, a.ng, w, v) || EnvironmentAt(*context_->scene, w, v);
 }
 
 inline float Path::RouletteProbability(int i, const PathNode& before) const {
@@ -619,21 +629,13 @@ bool Path::SampleGenerated(int i, PathNode& node) {
 }
 
 bool IntersectScene(const VertexSampling& s, Vec3f o, Vec3f d, Vertex* hit) {
+    // Off the surface of the vertex it leaves (an origin elsewhere has no surface to leave).
     const bool fromBack = s.back && o == s.back->p;
-    const Ray ray{fromBack ? OffsetRayOrigin(o, PointError(o), s.back->ng, d) : o, d};
-    if (!s.context->scene->raycaster.Intersect(ray, hit, &hit->p)) {
-        return false;
-    }
-    hit->kind = Vertex::Kind::Surface;
-    return true;
+    return CastRay(*s.context->scene, o, fromBack ? s.back->ng : Vec3f{}, d, hit);
 }
 
 bool EnvironmentInDirection(const VertexSampling& s, Vec3f d, Vertex* v) {
-    if (s.context->scene->emitterTable.Environments().empty()) {
-        return false;
-    }
-    *v = EnvironmentVertex(d);
-    return true;
+    return EnvironmentAt(*s.context->scene, d, v);
 }
 
 float Path::PendingPdf(const PathNode& node) const {

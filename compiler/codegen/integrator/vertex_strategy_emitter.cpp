@@ -10,6 +10,7 @@
 #include "symbolic/simplify.h"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -118,8 +119,10 @@ std::string PdfCall(const StrategyKernel& k, const std::string& point) {
 
 // One branch of SampleNAME once its choices are made (their probability `pmf`): the ray, its
 // cast, the vertex on the record's plane or at infinity, and its density.
-std::string EmitVertexLeaf(const StrategyKernel& k, const lower::KernelBranch& b,
-                           const std::string& pmf, const std::string& indent, int& temporaries) {
+// `environment` is the strategy where its ray reaches no surface (EnvironmentKernel), or null.
+std::string EmitVertexLeaf(const StrategyKernel& k, const StrategyKernel* environment,
+                           const lower::KernelBranch& b, const std::string& pmf,
+                           const std::string& indent, int& temporaries) {
     // A branch that never produces a vertex (Russian roulette's end) casts no ray.
     if (b.accepted && symbolic::Simplify(b.accepted)->IsLiteral(symbolic::Rational(0))) {
         return indent + "return false;\n";
@@ -159,11 +162,10 @@ std::string EmitVertexLeaf(const StrategyKernel& k, const lower::KernelBranch& b
     code += indent + "const Vec3 origin = " + o + ";\n" + indent + "const Vec3 direction = " + d
             + ";\n";
     code += indent + "if (!aether::rt::IntersectScene(s, origin, direction, v)) {\n";
-    if (b.environment) {
+    if (environment) {
         code += in + "if (!aether::rt::EnvironmentInDirection(s, direction, v)) {\n" + in
                 + "    return false;\n" + in + "}\n";
-        code +=
-            in + "*pdf = " + PdfCall(EnvironmentKernel(k), "v->p") + ";\n" + in + "return true;\n";
+        code += in + "*pdf = " + PdfCall(*environment, "v->p") + ";\n" + in + "return true;\n";
     } else {
         code += in + "return false;\n";
     }
@@ -181,7 +183,7 @@ std::string EmitVertexLeaf(const StrategyKernel& k, const lower::KernelBranch& b
 
 // bool SampleNAME(s, v, pdf): the path's fields and the uniforms, then the choices and, on
 // each branch, its ray and vertex.
-std::string EmitVertexSample(const StrategyKernel& k) {
+std::string EmitVertexSample(const StrategyKernel& k, const StrategyKernel* environment) {
     std::string code = "// " + k.location + ": " + k.declaration + "\n";
     code += "bool Sample" + CamelCase(k.name)
             + "(const aether::rt::VertexSampling& s, aether::rt::Vertex* v, float* pdf) {\n";
@@ -190,15 +192,15 @@ std::string EmitVertexSample(const StrategyKernel& k) {
     code += DeclareFields(k.vertex->pathFields, language::InterfaceType::Path, "", "    ");
     code += DrawUniforms(k.uniformCount);
     int temporaries = 0;
-    code += EmitChoiceTree(k, Precision::F32, temporaries,
-                           [&](const lower::KernelBranch& b, const std::string& pmf,
-                               const std::string& indent,
-                               int& t) { return EmitVertexLeaf(k, b, pmf, indent, t); });
+    code += EmitChoiceTree(
+        k, Precision::F32, temporaries,
+        [&](const lower::KernelBranch& b, const std::string& pmf, const std::string& indent,
+            int& t) { return EmitVertexLeaf(k, environment, b, pmf, indent, t); });
     return code + "}\n\n";
 }
 
 // float NAMEPdf(s, v): the derived density at the vertex, its record read from it.
-std::string EmitPdfOfVertex(const StrategyKernel& k) {
+std::string EmitPdfOfVertex(const StrategyKernel& k, const StrategyKernel* environment) {
     std::string code = "float " + CamelCase(k.name)
                        + "Pdf(const aether::rt::VertexSampling& s, const aether::rt::Vertex& v) "
                          "{\n";
@@ -215,9 +217,9 @@ std::string EmitPdfOfVertex(const StrategyKernel& k) {
         }
     }
     code += DeclareFields(fields, language::InterfaceType::Hit, "v.", "    ");
-    if (k.branches.front().environment) {
+    if (environment) {
         code += "    if (v.kind == aether::rt::Vertex::Kind::Environment) {\n        return "
-                + PdfCall(EnvironmentKernel(k), "v.p") + ";\n    }\n";
+                + PdfCall(*environment, "v.p") + ";\n    }\n";
     }
     code += "    return " + PdfCall(k, "v.p") + ";\n}\n\n";
     return code;
@@ -257,10 +259,13 @@ std::string EmitVertexStrategies(const std::vector<StrategyKernel>& strategies) 
                                    + "': a branch without its ray cast, or with a table");
         }
         cpp::detail::EmitPdf(k, Precision::F32, out);
+        std::optional<StrategyKernel> environment;
         if (k.branches.front().environment) {
-            cpp::detail::EmitPdf(EnvironmentKernel(k), Precision::F32, out);
+            environment = EnvironmentKernel(k);
+            cpp::detail::EmitPdf(*environment, Precision::F32, out);
         }
-        out += EmitVertexSample(k) + EmitPdfOfVertex(k);
+        const StrategyKernel* atInfinity = environment ? &*environment : nullptr;
+        out += EmitVertexSample(k, atInfinity) + EmitPdfOfVertex(k, atInfinity);
     }
     out += "const aether::rt::VertexStrategy kTable[] = {\n";
     for (size_t i = 0; i < named.size(); ++i) {
